@@ -1,0 +1,53 @@
+# Keepaway suite: rcss_client, keepaway_agent, minisim, trainer (see ../shared/DESIGN.md for the layout).
+cmake_minimum_required(VERSION 3.22)
+project(keepaway_suite VERSION 0.1.0 LANGUAGES CXX)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+option(KA_BUILD_TESTS "Build the GoogleTest suite" ON)
+option(KA_BUILD_BENCHMARKS "Build the Google Benchmark programs" ON)
+option(KA_BUILD_FUZZERS "Build libFuzzer targets (needs clang)" OFF)
+option(KA_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+option(KA_WERROR "Treat warnings as errors" OFF)
+
+set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
+
+find_package(Boost 1.74 REQUIRED COMPONENTS system)
+find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+find_package(spdlog REQUIRED)
+find_package(CLI11 REQUIRED)
+find_package(nlohmann_json 3.10 REQUIRED)
+find_package(Threads REQUIRED)
+
+# Flags every target of ours gets.
+add_library(ka_options INTERFACE)
+target_compile_options(ka_options INTERFACE -Wall -Wextra -Wpedantic)
+if(KA_WERROR)
+  target_compile_options(ka_options INTERFACE -Werror)
+endif()
+if(KA_SANITIZE)
+  target_compile_options(ka_options INTERFACE -fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=all)
+  target_link_options(ka_options INTERFACE -fsanitize=address,undefined)
+endif()
+if(KA_BUILD_FUZZERS)
+  target_compile_options(ka_options INTERFACE -fsanitize=fuzzer-no-link,address,undefined)
+  target_link_options(ka_options INTERFACE -fsanitize=address,undefined)
+endif()
+target_include_directories(ka_options INTERFACE ${PROJECT_SOURCE_DIR})
+
+add_subdirectory(rcss_client)
+add_subdirectory(minisim)
+add_subdirectory(keepaway_agent)
+add_subdirectory(trainer)
+
+if(KA_BUILD_TESTS)
+  enable_testing()
+  find_package(GTest REQUIRED)
+  add_subdirectory(tests)
+endif()

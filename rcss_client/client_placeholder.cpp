@@ -1,0 +1,1 @@
+// Placeholder translation unit until the client sources exist; removed by the first real source.

@@ -1,0 +1,119 @@
+// The s-expression parser: one pass, no allocation per token once the document's arena has grown.
+#include "rcss_client/protocol/sexpr.hpp"
+
+#include <charconv>
+#include <cmath>
+#include <string>
+
+namespace rcss::protocol {
+namespace {
+
+bool is_space(char c) { return c == ' ' || c == '\t' || c == '\n' || c == '\r'; }
+bool ends_atom(char c) { return is_space(c) || c == '(' || c == ')' || c == '"' || c == '\0'; }
+
+}  // namespace
+
+const SNode* SDocument::child(const SNode& list, std::uint32_t i) const {
+  std::uint32_t idx = list.first_child;
+  while (idx != SNode::kNone && i > 0) {
+    idx = nodes_[idx].next;
+    --i;
+  }
+  return idx == SNode::kNone ? nullptr : &nodes_[idx];
+}
+
+std::string_view SDocument::head(const SNode& list) const {
+  if (!list.is_list() || list.first_child == SNode::kNone) return {};
+  const SNode& h = nodes_[list.first_child];
+  return h.is_atom() ? h.text : std::string_view{};
+}
+
+std::optional<DecodeError> SParser::parse(std::string_view text, SDocument& doc) {
+  if (const auto nul = text.find('\0'); nul != std::string_view::npos) text = text.substr(0, nul);
+  doc.nodes_.clear();
+  doc.source_ = text;
+  if (text.size() > kMaxMessageBytes)
+    return make_error(ErrorKind::kTooLong, text, kMaxMessageBytes,
+                      "message of " + std::to_string(text.size()) + " bytes, limit " + std::to_string(kMaxMessageBytes));
+  open_.clear();
+  last_.clear();
+  doc.nodes_.push_back(SNode{SNode::Kind::kList, 0, text, SNode::kNone, SNode::kNone, 0});
+  open_.push_back(0);
+  last_.push_back(SNode::kNone);
+
+  auto append = [&](SNode n) -> std::uint32_t {
+    const auto idx = static_cast<std::uint32_t>(doc.nodes_.size());
+    doc.nodes_.push_back(n);
+    const std::uint32_t parent = open_.back();
+    if (last_.back() == SNode::kNone) doc.nodes_[parent].first_child = idx;
+    else doc.nodes_[last_.back()].next = idx;
+    last_.back() = idx;
+    ++doc.nodes_[parent].child_count;
+    return idx;
+  };
+
+  const std::size_t n = text.size();
+  std::size_t i = 0;
+  while (i < n) {
+    const char c = text[i];
+    if (is_space(c)) {
+      ++i;
+    } else if (c == '(') {
+      if (static_cast<int>(open_.size()) > kMaxDepth)
+        return make_error(ErrorKind::kTooDeep, text, i, "nesting deeper than " + std::to_string(kMaxDepth));
+      const auto idx = append(SNode{SNode::Kind::kList, static_cast<std::uint32_t>(i), {}, SNode::kNone, SNode::kNone, 0});
+      open_.push_back(idx);
+      last_.push_back(SNode::kNone);
+      ++i;
+    } else if (c == ')') {
+      if (open_.size() == 1) return make_error(ErrorKind::kUnexpectedClose, text, i, "')' with no '(' open");
+      SNode& list = doc.nodes_[open_.back()];
+      list.text = text.substr(list.offset, i + 1 - list.offset);
+      open_.pop_back();
+      last_.pop_back();
+      ++i;
+    } else if (c == '"') {
+      const std::size_t close = text.find('"', i + 1);
+      if (close == std::string_view::npos)
+        return make_error(ErrorKind::kUnterminatedString, text, i, "'\"' never closed");
+      append(SNode{SNode::Kind::kString, static_cast<std::uint32_t>(i), text.substr(i + 1, close - i - 1), SNode::kNone,
+                   SNode::kNone, 0});
+      i = close + 1;
+    } else {
+      std::size_t j = i;
+      while (j < n && !ends_atom(text[j])) ++j;
+      if (open_.size() == 1)
+        return make_error(ErrorKind::kTrailingGarbage, text, i, "text outside any expression");
+      append(SNode{SNode::Kind::kAtom, static_cast<std::uint32_t>(i), text.substr(i, j - i), SNode::kNone, SNode::kNone, 0});
+      i = j;
+    }
+  }
+  if (open_.size() > 1) {
+    const SNode& unclosed = doc.nodes_[open_.back()];
+    return make_error(ErrorKind::kUnbalanced, text, unclosed.offset,
+                      std::to_string(open_.size() - 1) + " '(' not closed by the end of the message");
+  }
+  if (doc.nodes_.front().child_count == 0) return make_error(ErrorKind::kEmpty, text, 0, "no expression");
+  return std::nullopt;
+}
+
+std::optional<double> to_double(const SNode& node) {
+  if (!node.is_atom() || node.text.empty()) return std::nullopt;
+  std::string_view t = node.text;
+  if (t.front() == '+') t.remove_prefix(1);
+  double v = 0.0;
+  const auto [ptr, ec] = std::from_chars(t.data(), t.data() + t.size(), v);
+  if (ec != std::errc() || ptr != t.data() + t.size() || !std::isfinite(v)) return std::nullopt;
+  return v;
+}
+
+std::optional<std::int64_t> to_int(const SNode& node) {
+  if (!node.is_atom() || node.text.empty()) return std::nullopt;
+  std::int64_t v = 0;
+  const auto [ptr, ec] = std::from_chars(node.text.data(), node.text.data() + node.text.size(), v);
+  if (ec != std::errc() || ptr != node.text.data() + node.text.size()) return std::nullopt;
+  if (v < -2147483648LL || v > 2147483647LL) return std::nullopt;
+  return v;
+}
+
+}  // namespace rcss::protocol

@@ -1,0 +1,1 @@
+# trainer_core (genome, GA, schedule, evaluators) and the trainer executable.
