@@ -1,10 +1,5 @@
-# rcss_protocol (codec and parameters, no sockets) and rcss_client (net, world model, skills, player cycle).
-add_library(rcss_protocol
-  protocol/decode_error.cpp
-  protocol/params.cpp
-  protocol/sexpr.cpp
-)
-target_link_libraries(rcss_protocol PUBLIC ka_options)
+# rcss_protocol (codec and parameters, no sockets; in protocol/) and rcss_client (net, world model, skills, player cycle).
+add_subdirectory(protocol)
 
 add_library(rcss_client
   client_placeholder.cpp

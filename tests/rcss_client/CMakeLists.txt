@@ -1,4 +1,2 @@
-# Tests of rcss_protocol and rcss_client.
-ka_add_test(rcss_protocol_test
-  SOURCES protocol/sexpr_test.cpp protocol/params_test.cpp
-  LIBS rcss_protocol)
+# Tests of rcss_client (net, world, skills, player cycle); protocol/ holds the rcss_protocol tests.
+add_subdirectory(protocol)

@@ -1,0 +1,1 @@
+# minisim_server: handshake, sessions, per-version encoding, clocks, UDP front end; and the minisim executable.
