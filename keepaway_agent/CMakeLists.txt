@@ -1,1 +1,18 @@
 # keepaway library (features, SMDP loop, roles, policies, policy files) and the keepaway_player executable.
+add_library(keepaway
+  actions.cpp
+  agent.cpp
+  body_skills.cpp
+  keeper.cpp
+  policy.cpp
+  policy_file.cpp
+  runner.cpp
+  say_codec.cpp
+  state_features.cpp
+  taker.cpp
+  team_view.cpp
+)
+target_link_libraries(keepaway PUBLIC ka_options rcss_client rcss_protocol nlohmann_json::nlohmann_json Eigen3::Eigen spdlog::spdlog)
+
+add_executable(keepaway_player main.cpp)
+target_link_libraries(keepaway_player PRIVATE keepaway CLI11::CLI11)

@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "rcss_client/protocol/geometry.hpp"
+#include "rcss_client/protocol/landmarks.hpp"
 #include "rcss_client/protocol/params.hpp"
 
 namespace rcss::protocol {
@@ -108,13 +109,11 @@ struct SenseBody {
   std::optional<FocusPoint> focus_point;  ///< v19
 };
 
-/// A landmark's identity: an index into landmarks(), the table of every flag and goal.
-using LandmarkId = std::uint8_t;
-
 /// A flag or goal in a see: (f t r 10) 13.2 -9 0 0. `behind` marks the nameless (F) / (G) forms.
 struct SeenLandmark {
   std::optional<LandmarkId> id;  ///< nullopt for (F) and (G)
   bool is_goal = false;
+  bool dir_only = false;  ///< low view quality: only the direction was sent, dist is 0
   double dist = 0.0;      ///< m
   double dir_deg = 0.0;   ///< relative to the head direction
   std::optional<double> dist_chg, dir_chg_deg;
@@ -123,6 +122,7 @@ struct SeenLandmark {
 /// (l l|r|t|b) dist dir.
 struct SeenLine {
   enum class Which : std::uint8_t { kLeft, kRight, kTop, kBottom } which = Which::kLeft;
+  bool dir_only = false;  ///< low view quality: only the direction was sent, dist is 0
   double dist = 0.0;
   double dir_deg = 0.0;
 };
@@ -130,6 +130,7 @@ struct SeenLine {
 /// (b) or (B).
 struct SeenBall {
   bool behind = false;  ///< (B): close behind, no direction detail
+  bool dir_only = false;  ///< low view quality: only the direction was sent, dist is 0
   double dist = 0.0;
   double dir_deg = 0.0;
   std::optional<double> dist_chg;     ///< m/cycle radial
@@ -142,6 +143,7 @@ struct SeenPlayer {
   std::string team;       ///< empty when the team is not given
   int unum = 0;           ///< 0 when not given
   bool goalie = false;
+  bool dir_only = false;  ///< low view quality: only the direction was sent, dist is 0
   double dist = 0.0;
   double dir_deg = 0.0;
   std::optional<double> dist_chg, dir_chg_deg;
@@ -168,6 +170,7 @@ struct Hear {
   HearSender sender = HearSender::kReferee;
   std::optional<double> dir_deg;  ///< direction of a player speaker
   int unum = 0;                   ///< speaker's number, 0 when not given
+  std::string team;               ///< speaker's team in a trainer's or coach's (hear T (p "TEAM" N) "msg")
   std::string message;            ///< referee text ("training Keepaway 1", "play_on") or the said text without quotes
 };
 
@@ -215,8 +218,14 @@ struct ChangePlayerType {
   std::optional<int> type;
 };
 
+/// (score T OUR THEIR): the reply to a player's (score) command.
+struct Score {
+  int time = 0;
+  int ours = 0, theirs = 0;
+};
+
 /// Any message from the server.
 using Message = std::variant<InitReply, CoachInitOk, ServerParamMsg, PlayerParamMsg, PlayerTypeMsg, SenseBody, See, Hear,
-                             Think, Ok, Error, Warning, SeeGlobal, ChangePlayerType>;
+                             Think, Ok, Error, Warning, SeeGlobal, ChangePlayerType, Score>;
 
 }  // namespace rcss::protocol

@@ -83,18 +83,18 @@ std::string format_number(double value) {
   return buf;
 }
 
-#define KA_ROW(Params, name, type, def, unit, help) \
-  ParamInfo<Params>{#name, param_type_of<type>(), #def, unit, help, &Params::name},
+#define KA_ROW(Params, name, type, def, unit, help, lo, hi) \
+  ParamInfo<Params>{#name, param_type_of<type>(), #def, unit, help, &Params::name, lo, hi},
 
 const std::vector<ParamInfo<ServerParams>>& server_param_table() {
-#define KA_SERVER_ROW(name, type, def, unit, help) KA_ROW(ServerParams, name, type, def, unit, help)
+#define KA_SERVER_ROW(name, type, def, unit, help, lo, hi) KA_ROW(ServerParams, name, type, def, unit, help, lo, hi)
   static const std::vector<ParamInfo<ServerParams>> table = {KA_SERVER_PARAMS(KA_SERVER_ROW)};
 #undef KA_SERVER_ROW
   return table;
 }
 
 const std::vector<ParamInfo<PlayerParams>>& player_param_table() {
-#define KA_PLAYER_ROW(name, type, def, unit, help) KA_ROW(PlayerParams, name, type, def, unit, help)
+#define KA_PLAYER_ROW(name, type, def, unit, help, lo, hi) KA_ROW(PlayerParams, name, type, def, unit, help, lo, hi)
   static const std::vector<ParamInfo<PlayerParams>> table = {KA_PLAYER_PARAMS(KA_PLAYER_ROW)};
 #undef KA_PLAYER_ROW
   return table;

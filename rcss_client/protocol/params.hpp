@@ -1,6 +1,7 @@
 // Server and player parameters with rcssserver 15.0.1's defaults, declared once in params_table.inc.
 #pragma once
 
+#include <limits>
 #include <map>
 #include <optional>
 #include <string>
@@ -10,9 +11,13 @@
 
 namespace rcss::protocol {
 
+/// Bounds of unbounded parameters in params_table.inc.
+#define KA_NO_MIN (-std::numeric_limits<double>::infinity())
+#define KA_NO_MAX (std::numeric_limits<double>::infinity())
+
 /// Every (server_param ...) key of rcssserver 15.0.1, named as rcssserver names it, with its default.
 struct ServerParams {
-#define KA_DECLARE_MEMBER(name, type, def, unit, help) type name = def;
+#define KA_DECLARE_MEMBER(name, type, def, ...) type name = def;
 #include "rcss_client/protocol/params_table.inc"
   KA_SERVER_PARAMS(KA_DECLARE_MEMBER)
   /// Keys a newer server sent that this struct does not know, kept verbatim (value text).
@@ -38,6 +43,8 @@ struct ParamInfo {
   std::string_view unit;
   std::string_view help;
   std::variant<bool Params::*, int Params::*, double Params::*, std::string Params::*> member;
+  double min_value = KA_NO_MIN;  ///< smallest allowed value (numbers only; -inf when unbounded)
+  double max_value = KA_NO_MAX;  ///< largest allowed value (numbers only; +inf when unbounded)
 };
 
 /// The table of every server parameter, in rcssserver's order.

@@ -1,6 +1,7 @@
 // The s-expression parser: one pass, no allocation per token once the document's arena has grown.
 #include "rcss_client/protocol/sexpr.hpp"
 
+#include <array>
 #include <charconv>
 #include <cmath>
 #include <string>
@@ -8,8 +9,17 @@
 namespace rcss::protocol {
 namespace {
 
-bool is_space(char c) { return c == ' ' || c == '\t' || c == '\n' || c == '\r'; }
-bool ends_atom(char c) { return is_space(c) || c == '(' || c == ')' || c == '"' || c == '\0'; }
+constexpr std::uint8_t kSpace = 1, kEndsAtom = 2;
+constexpr std::array<std::uint8_t, 256> make_classes() {
+  std::array<std::uint8_t, 256> t{};
+  for (unsigned char c : {' ', '\t', '\n', '\r'}) t[c] = kSpace | kEndsAtom;
+  for (unsigned char c : {'(', ')', '"', '\0'}) t[c] = kEndsAtom;
+  return t;
+}
+constexpr std::array<std::uint8_t, 256> kClasses = make_classes();
+
+bool is_space(char c) { return (kClasses[static_cast<unsigned char>(c)] & kSpace) != 0; }
+bool ends_atom(char c) { return (kClasses[static_cast<unsigned char>(c)] & kEndsAtom) != 0; }
 
 }  // namespace
 
@@ -97,10 +107,49 @@ std::optional<DecodeError> SParser::parse(std::string_view text, SDocument& doc)
   return std::nullopt;
 }
 
+namespace {
+
+/// Exact fast path for plain decimals ("-12.34", "0", "130600"): at most 15 digits and no exponent, so the digits
+/// form an exact integer and one division by an exact power of ten rounds correctly, as from_chars would.
+bool fast_decimal(std::string_view t, double& out) {
+  static constexpr double kPow10[] = {1e0, 1e1, 1e2, 1e3, 1e4, 1e5, 1e6, 1e7, 1e8, 1e9, 1e10, 1e11, 1e12, 1e13, 1e14, 1e15};
+  std::size_t i = 0;
+  const bool negative = t[0] == '-';
+  if (negative) ++i;
+  std::uint64_t mantissa = 0;
+  int digits = 0, frac_digits = 0;
+  bool dot = false, any = false;
+  for (; i < t.size(); ++i) {
+    const char c = t[i];
+    if (c >= '0' && c <= '9') {
+      if (mantissa != 0 || c != '0') ++digits;
+      mantissa = mantissa * 10 + static_cast<std::uint64_t>(c - '0');
+      if (dot) ++frac_digits;
+      any = true;
+      if (digits > 15) return false;
+    } else if (c == '.' && !dot) {
+      dot = true;
+    } else {
+      return false;
+    }
+  }
+  if (!any || frac_digits > 15) return false;
+  double v = static_cast<double>(mantissa);
+  if (frac_digits > 0) v /= kPow10[frac_digits];
+  out = negative ? -v : v;
+  return true;
+}
+
+}  // namespace
+
 std::optional<double> to_double(const SNode& node) {
   if (!node.is_atom() || node.text.empty()) return std::nullopt;
   std::string_view t = node.text;
-  if (t.front() == '+') t.remove_prefix(1);
+  if (t.front() == '+') {
+    t.remove_prefix(1);
+    if (t.empty() || t.front() == '-') return std::nullopt;
+  }
+  if (double fast = 0.0; fast_decimal(t, fast)) return fast;
   double v = 0.0;
   const auto [ptr, ec] = std::from_chars(t.data(), t.data() + t.size(), v);
   if (ec != std::errc() || ptr != t.data() + t.size() || !std::isfinite(v)) return std::nullopt;

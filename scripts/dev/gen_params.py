@@ -1,9 +1,13 @@
 #!/usr/bin/env python3
-"""Generates rcss_client/protocol/server_params_table.inc from a real rcssserver 15.0.1 transcript.
+"""Generates rcss_client/protocol/params_table.inc from a real rcssserver 15.0.1 transcript and params_help.py.
 
-Run once by hand when the parameter set changes; the output is committed.
+Run once by hand when the parameter set changes; the output is committed. Every row carries the name, type,
+rcssserver 15.0.1 default, unit, help text and allowed range (KA_NO_MIN / KA_NO_MAX when unbounded).
 """
 import re, sys, pathlib
+
+sys.path.insert(0, str(pathlib.Path(__file__).resolve().parent))
+import params_help
 
 root = pathlib.Path(__file__).resolve().parents[2]
 lines = (root / "tests/data/transcripts/rcssserver15/v15_player.txt").read_text().splitlines()
@@ -30,33 +34,13 @@ UNITS = {"ball_decay":"per cycle","ball_size":"m","player_size":"m","kickable_ma
  "simulator_step":"ms","send_step":"ms","sense_body_step":"ms","synch_offset":"ms","audio_cut_dist":"m",
  "control_radius":"m","maxmoment":"deg","minmoment":"deg","maxneckang":"deg","minneckang":"deg","maxneckmoment":"deg",
  "minneckmoment":"deg","dash_angle_step":"deg","max_dash_angle":"deg","min_dash_angle":"deg","goal_width":"m",
- "tackle_dist":"m","tackle_width":"m","tackle_back_dist":"m","catchable_area_l":"m","catchable_area_w":"m"}
-HELP = {
- "ball_decay":"ball speed kept per cycle","ball_rand":"ball movement noise factor","ball_size":"ball radius",
- "player_decay":"player speed kept per cycle","player_rand":"player movement noise factor","player_size":"player radius",
- "kickable_margin":"kickable distance beyond player and ball radii","kick_power_rate":"kick power to acceleration",
- "kick_rand":"kick noise factor","dash_power_rate":"dash power to acceleration","min_dash_power":"lowest dash power",
- "max_dash_power":"highest dash power","back_dash_rate":"dash rate when dashing backwards",
- "side_dash_rate":"dash rate when dashing sideways","dash_angle_step":"dash directions are multiples of this",
- "inertia_moment":"turn moment reduced by speed times this","stamina_max":"stamina at full",
- "stamina_inc_max":"stamina recovered per cycle at most","stamina_capacity":"stamina recoverable in a half",
- "visible_angle":"view cone at normal width","visible_distance":"objects closer than this are seen in any direction",
- "quantize_step":"distance quantisation of movable objects","quantize_step_l":"distance quantisation of landmarks",
- "synch_mode":"advance a cycle when every client has said (done)","synch_offset":"time within a cycle at which see is sent in synch mode",
- "keepaway":"run the keepaway referee","keepaway_length":"keepaway region length","keepaway_width":"keepaway region width",
- "keepaway_start":"seconds after the first step to start play_on (-1: wait for the trainer's start)",
- "keepaway_logging":"write the keepaway episode log","keepaway_log_dir":"directory of the keepaway episode log",
- "keepaway_log_fixed":"use the fixed log name","keepaway_log_fixed_name":"fixed keepaway log name (.kwy appended)",
- "keepaway_log_dated":"prefix the log name with the date","half_time":"cycles per half (-1: no half time)",
- "use_offside":"apply the offside rule","forbid_kick_off_offside":"forbid offside positions at kick-off",
- "drop_ball_time":"cycles before a stuck ball is dropped (0: never)","port":"player UDP port",
- "coach_port":"trainer (offline coach) UDP port","olcoach_port":"online coach UDP port",
- "simulator_step":"cycle length","send_step":"see period at normal view width","sense_body_step":"sense_body period",
- "say_msg_size":"longest say message","audio_cut_dist":"say heard within this distance","random_seed":"random seed (-1: from the clock)",
- "coach":"trainer mode: removes the referees","coach_w_referee":"trainer mode with the referees kept",
- "player_speed_max":"player speed cap","ball_speed_max":"ball speed cap","player_accel_max":"player acceleration cap",
- "ball_accel_max":"ball acceleration cap","maxpower":"highest kick power","minpower":"lowest kick power",
-}
+ "tackle_dist":"m","tackle_width":"m","tackle_back_dist":"m","catchable_area_l":"m","catchable_area_w":"m",
+ "ball_stuck_area":"m","pen_dist_x":"m","pen_max_goalie_dist_x":"m","offside_active_area_size":"m",
+ "offside_kick_margin":"m","ckick_margin":"m","ball_accel_max":"m/cycle^2","player_accel_max":"m/cycle^2",
+ "synch_see_offset":"ms","recv_step":"ms","send_vi_step":"ms","half_time":"s","extra_half_time":"s",
+ "keepaway_start":"s","drop_ball_time":"cycles","catch_ban_cycle":"cycles","tackle_cycles":"cycles",
+ "point_to_ban":"cycles","point_to_duration":"cycles","foul_cycles":"cycles","say_msg_size":"chars",
+ "max_dash_power":"","min_dash_power":"","wind_dir":"deg"}
 
 # The transcript ran in keepaway synchronous mode on other ports; these are rcssserver 15.0.1's built-in defaults.
 DEFAULTS = {"keepaway":"0","synch_mode":"0","port":"6000","coach_port":"6001","olcoach_port":"6002",
@@ -70,6 +54,11 @@ def typ(name, val):
     if name in INT: return "int"
     return "double"
 
+def bound(v, none):
+    if v is None: return none
+    v = float(v)
+    return repr(v) if v != int(v) else f"{int(v)}.0"
+
 def emit(kind, line):
     out = []
     body = line[line.index(" "):]
@@ -78,16 +67,20 @@ def emit(kind, line):
         t = typ(name, val)
         lit = val if t == "std::string" else ("true" if (t == "bool" and val != "0") else ("false" if t == "bool" else val))
         if t == "double" and re.fullmatch(r"-?\d+", val): lit = val + ".0"
-        out.append((name, t, lit, UNITS.get(name, ""), HELP.get(name, "rcssserver parameter " + name)))
+        table = params_help.SERVER if kind == "server" else params_help.PLAYER
+        if name not in table: sys.exit(f"no help text for {kind}::{name} in params_help.py")
+        help_text, lo, hi = table[name]
+        if t in ("bool", "std::string"): lo = hi = None
+        out.append((name, t, lit, UNITS.get(name, ""), help_text, bound(lo, "KA_NO_MIN"), bound(hi, "KA_NO_MAX")))
     return out
 
 sp = emit("server", server)
 pp = emit("player", player)
 with open(root / "rcss_client/protocol/params_table.inc", "w") as f:
     f.write("// Generated by scripts/dev/gen_params.py from rcssserver 15.0.1's (server_param) and (player_param): do not edit.\n")
-    f.write("// X(name, type, default, unit, help) for every parameter, in the order rcssserver sends them.\n")
+    f.write("// X(name, type, default, unit, help, min, max) for every parameter, in the order rcssserver sends them.\n")
     f.write("#define KA_SERVER_PARAMS(X) \\\n")
-    f.write(" \\\n".join(f'  X({n}, {t}, {l}, "{u}", "{h}")' for n, t, l, u, h in sp) + "\n\n")
+    f.write(" \\\n".join(f'  X({n}, {t}, {l}, "{u}", "{h}", {a}, {b})' for n, t, l, u, h, a, b in sp) + "\n\n")
     f.write("#define KA_PLAYER_PARAMS(X) \\\n")
-    f.write(" \\\n".join(f'  X({n}, {t}, {l}, "{u}", "{h}")' for n, t, l, u, h in pp) + "\n")
+    f.write(" \\\n".join(f'  X({n}, {t}, {l}, "{u}", "{h}", {a}, {b})' for n, t, l, u, h, a, b in pp) + "\n")
 print(len(sp), len(pp))

@@ -1,2 +1,10 @@
 # Tests of rcss_client (net, world, skills, player cycle); protocol/ holds the rcss_protocol tests.
 add_subdirectory(protocol)
+
+ka_add_test(rcss_client_test
+  SOURCES net/channel_test.cpp world/localisation_test.cpp skills/skills_test.cpp client/player_client_test.cpp
+  LIBS rcss_client)
+
+ka_add_test(rcss_client_world_test
+  SOURCES world/transcript_replay.cpp world/world_accuracy_test.cpp
+  LIBS rcss_client)

@@ -1,0 +1,145 @@
+// The keepaway player's cycle: decode a datagram, update the world model, and on (think) or sense_body decide and encode.
+#include "keepaway_agent/agent.hpp"
+
+#include <spdlog/spdlog.h>
+
+#include <variant>
+
+#include "keepaway_agent/say_codec.hpp"
+
+namespace keepaway {
+
+namespace proto = rcss::protocol;
+
+KeepawayAgent::KeepawayAgent(AgentConfig config, std::unique_ptr<Policy> policy, std::mt19937_64 rng,
+                             std::shared_ptr<spdlog::logger> log)
+    : config_(std::move(config)), taker_(config_.min_conf), rng_(rng), log_(std::move(log)), wm_(config_.team) {
+  if (!log_) log_ = std::make_shared<spdlog::logger>("keepaway");
+  if (config_.role == Role::kKeeper) {
+    if (!policy) throw std::invalid_argument("a keeper needs a policy");
+    keeper_.emplace(config_.keepers, config_.takers, std::move(policy), config_.min_conf);
+  }
+}
+
+std::string KeepawayAgent::init_command() const {
+  return "(init " + config_.team + " (version " + std::to_string(config_.version) + "))";
+}
+
+void KeepawayAgent::fuse_hear(const proto::Hear& hear) {
+  if (hear.sender != proto::HearSender::kTeammate || hear.unum <= 0 || hear.unum > rcss::client::kMaxUnum) return;
+  const auto info = decode_say(hear.message);
+  if (!info) return;
+  bool used = false;
+  rcss::client::PlayerState mate = wm_.teammate(hear.unum);
+  if (mate.conf < 0.9) {
+    mate.side = wm_.self().side;
+    mate.unum = hear.unum;
+    mate.pos = info->self_pos;
+    mate.conf = 0.9;
+    mate.last_seen_time = wm_.time();
+    mate.last_seen_cycle = wm_.cycle();
+    wm_.set_player(mate);
+    used = true;
+  }
+  // The message was said last cycle: advance the ball one step when we did not see it ourselves this cycle.
+  rcss::client::BallState ball = wm_.ball();
+  if (!ball.known() || ball.last_seen_cycle < wm_.cycle()) {
+    const double decay = wm_.server_params().ball_decay;
+    ball.pos = info->ball_pos + info->ball_vel;
+    ball.vel = info->ball_vel * decay;
+    ball.pos_conf = std::max(ball.pos_conf, 0.9);
+    ball.vel_conf = 0.5;
+    if (!ball.known()) {
+      ball.last_seen_time = wm_.time();
+      ball.last_seen_cycle = wm_.cycle();
+    }
+    wm_.set_ball(ball);
+    used = true;
+  }
+  if (used) ++stats_.heard_fused;
+}
+
+void KeepawayAgent::track_episode() {
+  if (!wm_.reset_this_cycle()) return;
+  if (episode_start_time_ >= 0) {
+    const int cycles = wm_.time() - episode_start_time_;
+    ++stats_.episodes;
+    stats_.episode_cycles += cycles;
+    log_->info("episode {} ended after {} cycles ({:.1f} s)", stats_.episodes, cycles, cycles / 10.0);
+  }
+  episode_start_time_ = wm_.time();
+  if (keeper_) keeper_->on_episode_start(wm_);
+}
+
+CycleCommands KeepawayAgent::decide() {
+  CycleCommands c = keeper_ ? keeper_->act(wm_, rng_) : taker_.act(wm_);
+  if (config_.say && wm_.ball().known()) {
+    c.say = encode_say({wm_.ball().pos, wm_.ball().vel, wm_.self().pos});
+  }
+  return c;
+}
+
+void KeepawayAgent::act(std::vector<std::string>& out, bool done) {
+  if (initialised_ && last_acted_cycle_ != wm_.cycle()) {
+    last_acted_cycle_ = wm_.cycle();
+    const CycleCommands c = decide();
+    std::string text = format_commands(c);
+    log_->debug("t {} self ({:.2f},{:.2f}) body {:.0f} ball ({:.2f},{:.2f}) v ({:.2f},{:.2f}) conf {:.2f} kickable {} -> {}", wm_.time(),
+                wm_.self().pos.x, wm_.self().pos.y, wm_.self().body_deg, wm_.ball().pos.x, wm_.ball().pos.y, wm_.ball().vel.x,
+                wm_.ball().vel.y, wm_.ball().pos_conf, wm_.ball_kickable(), text);
+    // Commands are applied by the next step: tell the model what was sent.
+    switch (c.body.kind) {
+      case BodyCommand::Kind::kDash: wm_.on_dash(c.body.power); break;
+      case BodyCommand::Kind::kTurn: wm_.on_turn(c.body.dir_deg); break;
+      case BodyCommand::Kind::kKick: wm_.on_kick(c.body.power, c.body.dir_deg); break;
+      case BodyCommand::Kind::kNone: break;
+    }
+    if (c.turn_neck_deg) wm_.on_turn_neck(*c.turn_neck_deg);
+    ++stats_.cycles_acted;
+    if (!text.empty()) {
+      log_->trace("send {}", text);
+      out.push_back(std::move(text));
+    }
+  }
+  if (done) out.emplace_back("(done)");
+}
+
+void KeepawayAgent::on_datagram(std::string_view text, std::vector<std::string>& out) {
+  ++stats_.datagrams;
+  log_->trace("recv {}", text);
+  if (auto err = decoder_.decode(text, msg_)) {
+    ++stats_.decode_errors;
+    log_->warn("dropped a datagram: {}", err->to_string());
+    return;
+  }
+  std::visit(
+      [&](const auto& m) {
+        using T = std::decay_t<decltype(m)>;
+        if constexpr (std::is_same_v<T, proto::InitReply>) {
+          wm_.on_init(m);
+          initialised_ = true;
+          if (keeper_ && policy_factory_) keeper_->set_policy(policy_factory_(m.unum));
+          log_->info("connected as {} {} ({} side), play mode {}", config_.team, m.unum,
+                     m.side == proto::Side::kLeft ? "left" : "right", m.play_mode);
+        } else if constexpr (std::is_same_v<T, proto::SenseBody>) {
+          wm_.on_sense_body(m);
+          track_episode();
+          if (!synchronous_) act(out, false);
+        } else if constexpr (std::is_same_v<T, proto::Hear>) {
+          wm_.on_hear(m);
+          fuse_hear(m);
+        } else if constexpr (std::is_same_v<T, proto::Think>) {
+          if (!synchronous_) log_->info("synchronous mode: answering (think) with (done)");
+          synchronous_ = true;
+          act(out, true);
+        } else if constexpr (std::is_same_v<T, proto::Error>) {
+          ++stats_.server_errors;
+          log_->warn("server error: {}", m.what);
+        } else {
+          wm_.on_message(msg_);
+        }
+      },
+      msg_);
+}
+
+}  // namespace keepaway

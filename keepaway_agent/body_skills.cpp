@@ -1,0 +1,176 @@
+// Low-level keepaway skills: rcssserver command effects (via rcss_client's physics) turned into one command a cycle.
+#include "keepaway_agent/body_skills.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+#include "rcss_client/world/physics.hpp"
+
+namespace keepaway {
+
+namespace physics = rcss::client::physics;
+using rcss::protocol::angle_diff_deg;
+using rcss::protocol::normalize_deg;
+
+namespace {
+
+constexpr double kHoldDist_m = 0.875;   // player_size + ball_size + 0.7 x kickable_margin
+constexpr double kHoldTakerRadius_m = 5.0;
+constexpr double kBrakeSpeed = 0.25;       // m/cycle above which a big turn is preceded by a braking dash
+constexpr double kInterceptReach = 0.75;   // fraction of the kickable distance counted as "in reach" next cycle
+constexpr double kInterceptShort_m = 0.5;  // run to this far short of the meeting point
+
+Vec2 self_next(const WorldModel& wm) { return wm.self().pos + wm.self().vel; }
+
+double self_speed(const WorldModel& wm) { return wm.self().vel.norm(); }
+
+}  // namespace
+
+BodyCommand turn_to_point(const WorldModel& wm, Vec2 target, double tolerance_deg) {
+  const Vec2 from = self_next(wm);
+  const Vec2 d = target - from;
+  if (d.norm2() < 1e-12) return BodyCommand::none();
+  const double angle = normalize_deg(d.dir_deg() - wm.self().body_deg);
+  if (std::fabs(angle) <= tolerance_deg) return BodyCommand::none();
+  return BodyCommand::turn(physics::turn_moment_for(wm.server_params(), wm.self_type(), angle, self_speed(wm)));
+}
+
+BodyCommand go_to_point(const WorldModel& wm, Vec2 target, double stop_within_m, double turn_threshold_deg,
+                        double back_up_within_m) {
+  const auto& sp = wm.server_params();
+  const auto& self = wm.self();
+  const Vec2 next = self_next(wm);
+  const Vec2 d = target - next;
+  const double dist = d.norm();
+  if (target.dist(self.pos) <= stop_within_m || dist <= stop_within_m * 0.5) return BodyCommand::none();
+  const double angle = normalize_deg(d.dir_deg() - self.body_deg);
+  // rcssserver 15 dashes backwards at full rate (min_dash_power -100): back up to points close behind.
+  const double back_angle = normalize_deg(angle - 180.0);
+  // Only when no turn is needed, so the choice does not flip between cycles.
+  const bool backwards = sp.min_dash_power < 0.0 && dist < back_up_within_m && std::fabs(back_angle) <= turn_threshold_deg;
+  const double steer = backwards ? back_angle : angle;
+  if (std::fabs(steer) > turn_threshold_deg) {
+    // A big turn at speed hardly turns (moment / (1 + inertia x speed)): brake first when dashing backwards is allowed.
+    const double turned = physics::turn_actual_deg(sp, wm.self_type(), physics::turn_moment_for(sp, wm.self_type(), steer, self_speed(wm)),
+                                                   self_speed(wm));
+    const Vec2 fwd = Vec2::polar_deg(1.0, self.body_deg);
+    const double vel_fwd = self.vel.x * fwd.x + self.vel.y * fwd.y;
+    if (sp.min_dash_power < 0.0 && std::fabs(turned) < 0.5 * std::fabs(steer) && std::fabs(vel_fwd) > kBrakeSpeed) {
+      const double rate = wm.self_type().dash_power_rate * std::max(self.effort, 1e-3);
+      return BodyCommand::dash(std::clamp(-vel_fwd / rate, sp.min_dash_power, sp.maxpower));
+    }
+    return BodyCommand::turn(physics::turn_moment_for(sp, wm.self_type(), steer, self_speed(wm)));
+  }
+  // Dash just enough to reach the point next cycle (full power when further).
+  const Vec2 body_dir = Vec2::polar_deg(backwards ? -1.0 : 1.0, self.body_deg);
+  const Vec2 to = target - self.pos;
+  const double need = (to.x * body_dir.x + to.y * body_dir.y) - (self.vel.x * body_dir.x + self.vel.y * body_dir.y);
+  const double rate = wm.self_type().dash_power_rate * std::max(self.effort, 1e-3);
+  const double power = std::clamp(need / rate, 0.0, backwards ? -sp.min_dash_power : sp.maxpower);
+  return BodyCommand::dash(backwards ? -power : power);
+}
+
+int cycles_to_ball(const WorldModel& wm, Vec2 pos, double speed, int lag_cycles, int horizon) {
+  const double reach = wm.kickable_distance() * 0.9;
+  for (int t = 0; t < horizon; ++t) {
+    const Vec2 b = wm.ball_pos_after(t);
+    const double need = pos.dist(b) - reach;
+    if (need <= 0.0) return t;
+    if (t > lag_cycles && need <= speed * (t - lag_cycles)) return t;
+  }
+  return horizon;
+}
+
+Vec2 self_intercept_point(const WorldModel& wm, int* cycles) {
+  const auto& self = wm.self();
+  const double speed = std::min(wm.self_type().player_speed_max, 1.0);
+  const double reach = wm.kickable_distance() * 0.9;
+  constexpr int kHorizon = 60;
+  for (int t = 0; t < kHorizon; ++t) {
+    const Vec2 b = wm.ball_pos_after(t);
+    const Vec2 from = wm.self_pos_after(t);
+    const double need = from.dist(b) - reach;
+    const double off = angle_diff_deg((b - self.pos).dir_deg(), self.body_deg);
+    const int lag = off > 10.0 ? 1 : 0;
+    if (need <= 0.0 || (t > lag && need <= speed * (t - lag))) {
+      if (cycles) *cycles = t;
+      return b;
+    }
+  }
+  if (cycles) *cycles = kHorizon;
+  return wm.ball_pos_after(kHorizon);
+}
+
+BodyCommand intercept(const WorldModel& wm, double back_up_within_m) {
+  // The ball comes within reach next cycle without a dash: do not run into it (a collision would bounce it away).
+  if (self_next(wm).dist(wm.ball_pos_after(1)) < wm.kickable_distance() * kInterceptReach) {
+    return turn_to_point(wm, wm.ball_pos_after(1), 20.0);
+  }
+  Vec2 p = self_intercept_point(wm);
+  const Vec2 back = wm.self().pos - p;
+  if (back.norm() > kInterceptShort_m) p += back * (kInterceptShort_m / back.norm());  // stop short, ball in reach
+  BodyCommand c = go_to_point(wm, p, 0.0, 10.0, back_up_within_m);
+  if (c.kind == BodyCommand::Kind::kNone) c = turn_to_point(wm, wm.ball().pos, 5.0);
+  return c;
+}
+
+BodyCommand kick_to_velocity(const WorldModel& wm, Vec2 vel, bool* reached) {
+  const auto& sp = wm.server_params();
+  const auto& self = wm.self();
+  const auto& ball = wm.ball();
+  const Vec2 accel = vel - ball.vel;
+  const Vec2 rel = ball.pos - self.pos;
+  const double dir_diff = angle_diff_deg(rel.dir_deg(), self.body_deg);
+  const double rate = physics::kick_effective_rate(sp, wm.self_type(), rel.norm(), dir_diff);
+  const double accel_len = accel.norm();
+  double power = rate > 1e-9 ? accel_len / rate : sp.maxpower + 1.0;
+  const bool ok = power <= sp.maxpower + 1e-9 && accel_len <= sp.ball_accel_max + 1e-9;
+  power = std::min(power, sp.maxpower);
+  if (reached) *reached = ok;
+  if (accel_len < 1e-9) return BodyCommand::kick(0.0, 0.0);
+  return BodyCommand::kick(power, normalize_deg(accel.dir_deg() - self.body_deg));
+}
+
+BodyCommand hold_ball(const WorldModel& wm, std::span<const Vec2> opponents) {
+  const Vec2 me = self_next(wm);
+  const Vec2* closest = nullptr;
+  double best = kHoldTakerRadius_m;
+  for (const Vec2& o : opponents) {
+    const double d = o.dist(wm.self().pos);
+    if (d < best) {
+      best = d;
+      closest = &o;
+    }
+  }
+  double dir = wm.self().body_deg;
+  if (closest != nullptr) {
+    // Away from the taker, turned 45 degrees toward the side the body already faces (the classic players' hold).
+    const double away = (wm.self().pos - *closest).dir_deg();
+    dir = normalize_deg(away + (normalize_deg(wm.self().body_deg - away) >= 0.0 ? 45.0 : -45.0));
+  } else {
+    // Nobody close: just keep the ball where it is when it stays comfortably in reach.
+    const Vec2 rel_next = wm.ball().pos - me;
+    if (rel_next.norm() < wm.kickable_distance() * 0.85 && rel_next.norm() > wm.self_type().player_size + 0.2) {
+      return kick_to_velocity(wm, Vec2{0.0, 0.0});
+    }
+  }
+  const Vec2 target = me + Vec2::polar_deg(kHoldDist_m, dir);
+  const Vec2 vel = target - wm.ball().pos;  // the ball covers vel in the next step
+  return kick_to_velocity(wm, vel);
+}
+
+BodyCommand pass_kick(const WorldModel& wm, Vec2 target, double end_speed, bool* reached) {
+  const auto& sp = wm.server_params();
+  const Vec2 d = target - wm.ball().pos;
+  const auto shot = physics::ball_first_speed_for(d.norm(), end_speed, sp.ball_decay, sp.ball_speed_max);
+  return kick_to_velocity(wm, Vec2::polar_deg(shot.first_speed, d.dir_deg()), reached);
+}
+
+double neck_toward(const WorldModel& wm, Vec2 target) {
+  const auto& sp = wm.server_params();
+  const auto& self = wm.self();
+  const double want = std::clamp(normalize_deg((target - self.pos).dir_deg() - self.body_deg), sp.minneckang, sp.maxneckang);
+  return want - self.neck_deg;
+}
+
+}  // namespace keepaway

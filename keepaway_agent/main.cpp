@@ -1,0 +1,109 @@
+// keepaway_player: one keeper or taker of the keepaway benchmark, on minisim or a real rcssserver.
+#include <CLI/CLI.hpp>
+#include <spdlog/sinks/stdout_color_sinks.h>
+#include <spdlog/spdlog.h>
+
+#include <atomic>
+#include <csignal>
+#include <iostream>
+#include <random>
+
+#include "keepaway_agent/agent.hpp"
+#include "keepaway_agent/policy.hpp"
+#include "keepaway_agent/runner.hpp"
+#include "rcss_client/net/udp_channel.hpp"
+
+namespace {
+
+std::atomic<bool> g_stop{false};  // set by SIGINT/SIGTERM only: the one thing a signal handler may touch
+
+extern "C" void on_signal(int) { g_stop.store(true); }
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  CLI::App app{"keepaway_player: a keeper or taker of the RoboCup keepaway benchmark (rcssserver protocol 15-19)"};
+  std::string role = "keeper", host = "127.0.0.1", team, policy_spec = "hand", level = "info";
+  int keepers = 3, takers = 2, port = 6000, version = 15;
+  std::uint64_t seed = std::random_device{}();
+  long max_cycles = -1;
+  int silence_ms = 5000;
+  bool no_say = false;
+  app.add_option("--role", role, "keeper or taker")->check(CLI::IsMember({"keeper", "taker"}));
+  app.add_option("--keepers", keepers, "number of keepers n")->check(CLI::Range(2, 11));
+  app.add_option("--takers", takers, "number of takers t")->check(CLI::Range(1, 11));
+  app.add_option("--host", host, "server host");
+  app.add_option("--port", port, "server player port")->check(CLI::Range(1, 65535));
+  app.add_option("--team", team, "team name (default: keepers or takers by role)");
+  app.add_option("--policy", policy_spec, "keeper policy: hand, random, hold or nn:FILE");
+  app.add_option("--seed", seed, "seed of the agent's random stream (default: random, logged)");
+  app.add_option("--log-level", level, "trace, debug, info, warn, error or off")
+      ->check(CLI::IsMember({"trace", "debug", "info", "warn", "error", "off"}));
+  app.add_option("--version", version, "protocol version")->check(CLI::Range(15, 19));
+  app.add_option("--max-cycles", max_cycles, "stop after this many cycles (-1: until the server goes away)");
+  app.add_option("--server-timeout-ms", silence_ms, "silence after which the server counts as gone")->check(CLI::Range(100, 600000));
+  app.add_flag("--no-say", no_say, "do not share the ball and own position with (say ...)");
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    return app.exit(e) == 0 ? 0 : 2;
+  }
+
+  auto log = spdlog::stderr_color_mt("keepaway");
+  log->set_level(spdlog::level::from_str(level));
+  log->set_pattern("[%H:%M:%S.%e] [%n] [%l] %v");
+  log->info("keepaway_player seed {}", seed);
+
+  keepaway::AgentConfig config;
+  config.role = role == "keeper" ? keepaway::Role::kKeeper : keepaway::Role::kTaker;
+  config.keepers = keepers;
+  config.takers = takers;
+  config.team = team.empty() ? (config.role == keepaway::Role::kKeeper ? "keepers" : "takers") : team;
+  config.version = version;
+  config.say = !no_say;
+  if (config.team.find_first_of(" ()\"") != std::string::npos) {
+    std::cerr << "--team: '" << config.team << "' must not contain spaces, parentheses or quotes\n";
+    return 2;
+  }
+
+  std::unique_ptr<keepaway::Policy> policy;
+  try {
+    if (config.role == keepaway::Role::kKeeper) {
+      // The uniform number is known only after the init reply; a policy file is checked now and bound below.
+      policy = keepaway::make_policy(policy_spec, keepers, takers, 1);
+    }
+  } catch (const std::exception& e) {
+    std::cerr << "--policy: " << e.what() << "\n";
+    return 2;
+  }
+
+  std::signal(SIGINT, on_signal);
+  std::signal(SIGTERM, on_signal);
+  try {
+    rcss::client::UdpChannelOptions uopt;
+    uopt.host = host;
+    uopt.port = static_cast<std::uint16_t>(port);
+    rcss::client::UdpChannel channel(uopt);
+    std::mt19937_64 rng(seed);
+    keepaway::RunOptions ropt;
+    ropt.server_silence = std::chrono::milliseconds(silence_ms);
+    ropt.max_cycles = max_cycles;
+    ropt.stop = &g_stop;
+    keepaway::KeepawayAgent agent(config, std::move(policy), rng, log);
+    agent.set_policy_factory([&](int unum) { return keepaway::make_policy(policy_spec, keepers, takers, unum); });
+    const auto end = keepaway::run_agent(agent, channel, ropt, *log);
+    const auto& st = agent.stats();
+    log->info("{}: {} cycles, {} episodes, {} datagrams ({} undecodable, {} server errors)",
+              end == keepaway::RunEnd::kServerGone ? "server gone" : end == keepaway::RunEnd::kStopped ? "stopped" : "cycle limit",
+              st.cycles_acted, st.episodes, st.datagrams, st.decode_errors, st.server_errors);
+    if (const auto* k = agent.keeper()) {
+      log->info("decisions {} (hold {}, pass {}, forced hold {})", k->stats().decisions, k->stats().holds, k->stats().passes,
+                k->stats().forced_holds);
+    }
+    channel.close();
+  } catch (const std::exception& e) {
+    log->error("{}", e.what());
+    return 1;
+  }
+  return 0;
+}

@@ -1,0 +1,45 @@
+// The receive loop of keepaway_player: init, then datagram in, datagrams out, with a silence timeout.
+#include "keepaway_agent/runner.hpp"
+
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+namespace keepaway {
+
+RunEnd run_agent(KeepawayAgent& agent, rcss::client::DatagramChannel& channel, const RunOptions& options,
+                 spdlog::logger& log) {
+  channel.send(agent.init_command());
+  std::string in;
+  std::vector<std::string> out;
+  auto last_heard = std::chrono::steady_clock::now();
+  constexpr auto kPoll = std::chrono::milliseconds(200);
+  while (true) {
+    if (options.stop && options.stop->load()) return RunEnd::kStopped;
+    if (options.max_cycles >= 0 && agent.stats().cycles_acted >= options.max_cycles) return RunEnd::kCycleLimit;
+    if (!channel.is_open()) {
+      log.info("the server closed the connection");
+      return RunEnd::kServerGone;
+    }
+    if (!channel.receive(in, kPoll)) {
+      if (std::chrono::steady_clock::now() - last_heard > options.server_silence) {
+        if (!agent.initialised()) {
+          throw std::runtime_error("no reply from the server to " + agent.init_command() + " within " +
+                                   std::to_string(options.server_silence.count()) + " ms");
+        }
+        log.info("no message from the server for {} ms: it went away", options.server_silence.count());
+        return RunEnd::kServerGone;
+      }
+      continue;
+    }
+    last_heard = std::chrono::steady_clock::now();
+    if (!agent.initialised() && in.starts_with("(error")) {
+      throw std::runtime_error("the server refused the connection: " + in);
+    }
+    out.clear();
+    agent.on_datagram(in, out);
+    for (const auto& d : out) channel.send(d);
+  }
+}
+
+}  // namespace keepaway

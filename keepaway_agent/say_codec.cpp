@@ -1,0 +1,67 @@
+// The say codec: fixed-point numbers in base 62 over [0-9a-zA-Z], two digits per coordinate, one per velocity.
+#include "keepaway_agent/say_codec.hpp"
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+
+namespace keepaway {
+
+namespace {
+
+constexpr std::string_view kDigits = "0123456789abcdefghijklmnopqrstuvwxyzABCDEFGHIJKLMNOPQRSTUVWXYZ";
+constexpr int kBase = 62;
+constexpr double kXMax = 60.0, kYMax = 40.0, kVMax = 3.0;
+
+int digit_value(char c) {
+  const auto p = kDigits.find(c);
+  return p == std::string_view::npos ? -1 : static_cast<int>(p);
+}
+
+// Maps v in [-max, max] to an integer in [0, levels-1].
+int quantise(double v, double max, int levels) {
+  const double u = (std::clamp(v, -max, max) + max) / (2.0 * max);
+  return std::clamp(static_cast<int>(std::lround(u * (levels - 1))), 0, levels - 1);
+}
+
+double dequantise(int q, double max, int levels) { return static_cast<double>(q) / (levels - 1) * 2.0 * max - max; }
+
+void put2(std::string& s, double v, double max) {
+  const int q = quantise(v, max, kBase * kBase);
+  s += kDigits[static_cast<std::size_t>(q / kBase)];
+  s += kDigits[static_cast<std::size_t>(q % kBase)];
+}
+
+void put1(std::string& s, double v, double max) { s += kDigits[static_cast<std::size_t>(quantise(v, max, kBase))]; }
+
+}  // namespace
+
+std::string encode_say(const SayInfo& info) {
+  std::string s;
+  s.reserve(kSayLength);
+  put2(s, info.ball_pos.x, kXMax);
+  put2(s, info.ball_pos.y, kYMax);
+  put1(s, info.ball_vel.x, kVMax);
+  put1(s, info.ball_vel.y, kVMax);
+  put2(s, info.self_pos.x, kXMax);
+  put2(s, info.self_pos.y, kYMax);
+  return s;
+}
+
+std::optional<SayInfo> decode_say(std::string_view text) {
+  if (text.size() == kSayLength + 2 && text.front() == '"' && text.back() == '"') text = text.substr(1, kSayLength);
+  if (text.size() != kSayLength) return std::nullopt;
+  std::array<int, kSayLength> d{};
+  for (std::size_t i = 0; i < kSayLength; ++i) {
+    d[i] = digit_value(text[i]);
+    if (d[i] < 0) return std::nullopt;
+  }
+  auto two = [&](std::size_t i, double max) { return dequantise(d[i] * kBase + d[i + 1], max, kBase * kBase); };
+  SayInfo info;
+  info.ball_pos = {two(0, kXMax), two(2, kYMax)};
+  info.ball_vel = {dequantise(d[4], kVMax, kBase), dequantise(d[5], kVMax, kBase)};
+  info.self_pos = {two(6, kXMax), two(8, kYMax)};
+  return info;
+}
+
+}  // namespace keepaway

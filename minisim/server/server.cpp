@@ -1,0 +1,461 @@
+// Server: sessions, handshake, command routing and the per-cycle rules of real-time and synchronous mode.
+#include "minisim/server/server.hpp"
+
+#include <spdlog/logger.h>
+#include <spdlog/sinks/null_sink.h>
+
+#include <algorithm>
+#include <stdexcept>
+#include <type_traits>
+#include <variant>
+
+#include "minisim/server/encoders.hpp"
+#include "minisim/server/param_messages.hpp"
+
+namespace minisim::server {
+namespace {
+
+template <typename T, typename Variant>
+struct is_alternative;
+template <typename T, typename... Ts>
+struct is_alternative<T, std::variant<Ts...>> : std::bool_constant<(std::is_same_v<T, Ts> || ...)> {};
+
+/// The core's command for a parsed one, when the core applies it.
+template <typename Target>
+std::optional<Target> to_core(const cmd::ClientCommand& c) {
+  return std::visit(
+      [](const auto& x) -> std::optional<Target> {
+        using T = std::decay_t<decltype(x)>;
+        if constexpr (is_alternative<T, Target>::value) return Target{x};
+        else return std::nullopt;
+      },
+      c);
+}
+
+std::string side_text(Side s) { return s == Side::kRight ? "r" : "l"; }
+
+constexpr int kMaxVersion = 19;
+constexpr int kMinVersion = 12;
+
+}  // namespace
+
+Server::Server(const MatchParams& params, std::uint64_t seed, ServerOptions options, Outbox& outbox,
+               std::shared_ptr<spdlog::logger> logger)
+    : params_(params), options_(options), outbox_(outbox), log_(std::move(logger)) {
+  if (!log_) log_ = std::make_shared<spdlog::logger>("minisim.server", std::make_shared<spdlog::sinks::null_sink_mt>());
+  sim_ = std::make_unique<Simulation>(params_, seed, log_);
+  text_.reserve(4096);
+}
+
+Server::~Server() = default;
+
+void Server::set_episode_log(std::shared_ptr<EpisodeLog> log) { sim_->set_episode_log(std::move(log)); }
+
+int Server::player_count() const {
+  return static_cast<int>(std::count_if(sessions_.begin(), sessions_.end(),
+                                        [](const auto& kv) { return kv.second.kind == ClientKind::kPlayer; }));
+}
+
+void Server::send(ClientId client, std::string_view text) {
+  ++stats_.datagrams_out;
+  outbox_.send(client, text);
+}
+
+void Server::drop(ClientId client) {
+  sessions_.erase(client);
+  order_.erase(std::remove(order_.begin(), order_.end(), client), order_.end());
+  outbox_.drop(client);
+}
+
+void Server::receive(ClientKind kind, ClientId client, std::string_view datagram, std::int64_t now_ms) {
+  ++stats_.datagrams_in;
+  auto it = sessions_.find(client);
+  if (it == sessions_.end()) {
+    handle_init(kind, client, datagram);
+    return;
+  }
+  Session& s = it->second;
+  s.missed = 0;
+  parser_.parse(s.kind, datagram, parsed_);
+  if (parsed_.faults > 0) {
+    stats_.bad_commands += parsed_.faults;
+    log_->warn("client {}: {} bad command(s) in '{}'", client, parsed_.faults,
+               datagram.substr(0, std::min<std::size_t>(datagram.size(), 80)));
+  }
+  for (const auto& r : parsed_.replies) send(client, r);
+  for (const auto& c : parsed_.commands) {
+    // a bye drops the session: stop at once
+    if (sessions_.find(client) == sessions_.end()) break;
+    if (s.kind == ClientKind::kPlayer) handle_player(client, s, c);
+    else handle_coach(client, s, c);
+  }
+  (void)now_ms;
+}
+
+void Server::handle_init(ClientKind kind, ClientId client, std::string_view datagram) {
+  auto req = parser_.parse_init(kind, datagram);
+  if (!req) {
+    log_->warn("client {}: refused first message '{}'", client, datagram.substr(0, std::min<std::size_t>(datagram.size(), 80)));
+    send(client, "(error illegal_command_form)");
+    outbox_.drop(client);
+    return;
+  }
+  const int version = std::clamp(req->version, kMinVersion, kMaxVersion);
+  if (version != req->version) log_->warn("client {}: protocol {} served as {}", client, req->version, version);
+  Session s;
+  s.kind = kind;
+  s.version = version;
+  if (kind == ClientKind::kPlayer) {
+    std::optional<Side> side = sim_->team_side(req->team);
+    if (req->reconnect) {
+      std::optional<PlayerId> id = side ? sim_->find_player(*side, req->unum) : std::nullopt;
+      if (!id) {
+        send(client, "(error no_such_team_or_player)");
+        outbox_.drop(client);
+        return;
+      }
+      for (auto& [other, os] : sessions_)  // the old address is forgotten
+        if (os.kind == ClientKind::kPlayer && os.player == *id) {
+          drop(other);
+          break;
+        }
+      s.player = *id;
+      s.side = *side;
+    } else {
+      if (!side) {
+        if (sim_->team_name(Side::kLeft).empty()) side = Side::kLeft;
+        else if (sim_->team_name(Side::kRight).empty()) side = Side::kRight;
+      }
+      if (!side) {
+        send(client, "(error no_more_team_or_player_or_goalie)");
+        outbox_.drop(client);
+        return;
+      }
+      try {
+        s.player = sim_->add_player(*side, req->team, 0, req->goalie, 0);
+      } catch (const std::invalid_argument& e) {
+        log_->warn("client {}: cannot join {}: {}", client, req->team, e.what());
+        send(client, "(error no_more_team_or_player_or_goalie)");
+        outbox_.drop(client);
+        return;
+      }
+      s.side = *side;
+    }
+    const auto& ps = sim_->state().players[s.player];
+    if (pending_.size() <= s.player) pending_.resize(s.player + 1u);
+    pending_[s.player].player = s.player;
+    sessions_[client] = s;
+    order_.push_back(client);
+    send(client, std::string(req->reconnect ? "(reconnect " : "(init ") + side_text(s.side) + " " +
+                     std::to_string(ps.unum) + " " + std::string(play_mode_name(sim_->state().play_mode)) + ")");
+    send_parameters(client, version);
+    if (version >= 18) {
+      send(client, "(ok synch_see)");
+      pending_[s.player].commands.emplace_back(minisim::cmd::SynchSee{});
+    }
+    log_->info("player {} {} {} joined (protocol {}, client {})", req->team, side_text(s.side), ps.unum, version, client);
+    return;
+  }
+  if (kind == ClientKind::kTrainer) {
+    for (const auto& [other, os] : sessions_)
+      if (os.kind == ClientKind::kTrainer) {
+        send(client, "(error already_have_offline_coach)");
+        outbox_.drop(client);
+        return;
+      }
+    sessions_[client] = s;
+    order_.push_back(client);
+    send(client, "(init ok)");
+    send_parameters(client, version);
+    log_->info("trainer joined (protocol {}, client {})", version, client);
+    return;
+  }
+  std::optional<Side> side = sim_->team_side(req->team);
+  bool taken = false;
+  for (const auto& [other, os] : sessions_)
+    if (os.kind == ClientKind::kOnlineCoach && side && os.side == *side) taken = true;
+  if (!side || taken) {
+    send(client, "(error no_such_team_or_already_have_coach)");
+    outbox_.drop(client);
+    return;
+  }
+  s.side = *side;
+  sessions_[client] = s;
+  order_.push_back(client);
+  send(client, "(init " + side_text(*side) + " ok)");
+  send_parameters(client, version);
+  log_->info("online coach of {} joined (protocol {}, client {})", req->team, version, client);
+}
+
+void Server::send_parameters(ClientId client, int version) {
+  send(client, server_param_text(params_.server, version));
+  send(client, player_param_text(params_.player, version));
+  for (const auto& t : params_.types) send(client, player_type_text(t, version));
+}
+
+void Server::handle_player(ClientId client, Session& s, const cmd::ClientCommand& c) {
+  if (std::holds_alternative<cmd::Done>(c)) {
+    s.awaiting_done = false;
+    return;
+  }
+  if (std::holds_alternative<cmd::Bye>(c)) {
+    log_->info("player client {} said bye", client);
+    sim_->remove_player(s.player);
+    pending_[s.player].commands.clear();
+    drop(client);
+    return;
+  }
+  if (std::holds_alternative<cmd::SenseBodyRequest>(c)) {
+    text_.clear();
+    encode_sense_body(sim_->body_sensation(s.player), s.version, text_);
+    send(client, text_);
+    return;
+  }
+  if (std::holds_alternative<cmd::Score>(c)) {
+    const auto& st = sim_->state();
+    const bool left = s.side == Side::kLeft;
+    send(client, "(score " + std::to_string(st.time) + " " + std::to_string(left ? st.score_left : st.score_right) + " " +
+                     std::to_string(left ? st.score_right : st.score_left) + ")");
+    return;
+  }
+  if (const auto* comp = std::get_if<cmd::Compression>(&c)) {
+    send(client, comp->level == 0 ? "(ok compression 0)" : "(warning compression_not_supported)");
+    return;
+  }
+  if (const auto* cl = std::get_if<cmd::Clang>(&c)) {
+    send(client, "(ok clang (ver " + std::to_string(cl->min_ver) + " " + std::to_string(cl->max_ver) + "))");
+    return;
+  }
+  if (std::holds_alternative<cmd::ChangeFocus>(c)) return;
+  if (std::holds_alternative<cmd::SynchSee>(c)) send(client, "(ok synch_see)");  // v19 focus: accepted, no effect in 15.0.1's model
+  if (const auto* say = std::get_if<cmd::Say>(&c)) {
+    const auto& ps = sim_->state().players[s.player];
+    const std::string_view team = sim_->team_name(s.side);
+    for (ClientId other : order_) {
+      const Session& os = sessions_[other];
+      if (os.kind != ClientKind::kPlayer && os.ear) {
+        text_.clear();
+        encode_coach_hear_say(sim_->state().time, team, ps.unum, say->message, text_);
+        send(other, text_);
+      }
+    }
+  }
+  if (auto core = to_core<PlayerCommand>(c)) pending_[s.player].commands.push_back(std::move(*core));
+}
+
+void Server::handle_coach(ClientId client, Session& s, const cmd::ClientCommand& c) {
+  const int time = sim_->state().time;
+  if (std::holds_alternative<cmd::Done>(c)) {
+    s.awaiting_done = false;
+  } else if (std::holds_alternative<cmd::Bye>(c)) {
+    drop(client);
+  } else if (const auto* eye = std::get_if<cmd::Eye>(&c)) {
+    s.eye = eye->on;
+    send(client, eye->on ? "(ok eye on)" : "(ok eye off)");
+  } else if (const auto* ear = std::get_if<cmd::Ear>(&c)) {
+    s.ear = ear->on;
+    send(client, ear->on ? "(ok ear on)" : "(ok ear off)");
+  } else if (std::holds_alternative<cmd::Look>(c)) {
+    text_.clear();
+    encode_see_global(sim_->global_sensation(), s.version, text_, "ok look");
+    send(client, text_);
+  } else if (std::holds_alternative<cmd::TeamNames>(c)) {
+    std::string r = "(ok team_names";
+    for (Side side : {Side::kLeft, Side::kRight})
+      if (!sim_->team_name(side).empty()) r += " (team " + side_text(side) + " " + std::string(sim_->team_name(side)) + ")";
+    send(client, r + ")");
+  } else if (std::holds_alternative<cmd::CheckBall>(c)) {
+    send(client, "(ok check_ball " + std::to_string(time) + " in_field)");
+  } else if (std::holds_alternative<cmd::Start>(c)) {
+    send(client, "(ok start)");
+    start_requested_ = true;
+    try_start(0);
+  } else if (const auto* mode = std::get_if<cmd::ChangeMode>(&c)) {
+    if (mode->mode == PlayMode::kPlayOn && sim_->can_start() != StartStatus::kReady &&
+        sim_->can_start() != StartStatus::kAlreadyStarted) {
+      send(client, "(ok change_mode)");
+      start_requested_ = true;  // play_on waits for keepers and takers, as (start) does
+      try_start(0);
+    } else if (apply_trainer(*mode)) {
+      send(client, "(ok change_mode)");
+    } else {
+      send(client, "(error illegal_mode)");
+    }
+  } else if (std::holds_alternative<cmd::MoveBall>(c) || std::holds_alternative<cmd::MovePlayer>(c)) {
+    auto core = to_core<TrainerCommand>(c);
+    send(client, core && apply_trainer(*core) ? "(ok move)" : "(error illegal_object_form)");
+  } else if (std::holds_alternative<cmd::Recover>(c)) {
+    apply_trainer(cmd::Recover{});
+    send(client, "(ok recover)");
+  } else if (const auto* cpt = std::get_if<cmd::ChangePlayerType>(&c)) {
+    log_->warn("change_player_type {} {} {}: heterogeneous types are not simulated, ignored", cpt->team, cpt->unum,
+               cpt->type);
+    send(client, "(warning change_player_type_ignored)");
+  } else if (std::holds_alternative<cmd::CoachSay>(c)) {
+    send(client, "(ok say)");
+  } else if (const auto* comp = std::get_if<cmd::Compression>(&c)) {
+    send(client, comp->level == 0 ? "(ok compression 0)" : "(warning compression_not_supported)");
+  } else if (const auto* cl = std::get_if<cmd::Clang>(&c)) {
+    send(client, "(ok clang (ver " + std::to_string(cl->min_ver) + " " + std::to_string(cl->max_ver) + "))");
+  }
+}
+
+bool Server::apply_trainer(const TrainerCommand& command) {
+  // What the referee says on a trainer's command is heard at once (rcssserver: (hear 0 referee play_on) before the
+  // next step), so send what the command added to the hear lists.
+  std::vector<std::size_t> heard_before(order_.size(), 0);
+  for (std::size_t i = 0; i < order_.size(); ++i) {
+    const Session& s = sessions_[order_[i]];
+    heard_before[i] = s.kind == ClientKind::kPlayer ? sim_->aural_sensations(s.player).size() : sim_->trainer_aural().size();
+  }
+  const bool ok = sim_->apply_trainer(command);
+  for (std::size_t i = 0; i < order_.size(); ++i) {
+    const ClientId client = order_[i];
+    const Session& s = sessions_[client];
+    const auto heard = s.kind == ClientKind::kPlayer ? sim_->aural_sensations(s.player) : sim_->trainer_aural();
+    for (std::size_t k = heard_before[i]; k < heard.size(); ++k) send_hear(client, s, heard[k]);
+  }
+  return ok;
+}
+
+void Server::send_hear(ClientId client, const Session& s, const AuralSensation& a) {
+  text_.clear();
+  if (s.kind == ClientKind::kPlayer) {
+    encode_player_hear(a, text_);
+  } else {
+    if (a.sender != AuralSensation::Sender::kReferee) return;
+    if (s.kind == ClientKind::kTrainer) encode_trainer_referee_hear(a.time, a.message, text_);
+    else encode_player_hear(a, text_);
+  }
+  send(client, text_);
+}
+
+void Server::try_start(std::int64_t now_ms) {
+  const auto& sp = params_.server;
+  const bool timed = sp.keepaway && sp.keepaway_start >= 0 && started_clock_ &&
+                     now_ms - first_step_ms_ >= static_cast<std::int64_t>(sp.keepaway_start) * 1000;
+  if (!start_requested_ && !timed) return;
+  if (sim_->state().play_mode != PlayMode::kBeforeKickOff) {
+    start_requested_ = false;
+    return;
+  }
+  const StartStatus status = sim_->can_start();
+  if (status == StartStatus::kReady) {
+    apply_trainer(cmd::Start{});
+    start_requested_ = false;
+    log_->info("kick off at cycle {}", sim_->state().time);
+  } else if (status == StartStatus::kAlreadyStarted) {
+    start_requested_ = false;
+  } else if (!start_wait_logged_) {
+    start_wait_logged_ = true;
+    log_->info("start requested: waiting for {} to connect", status == StartStatus::kNoKeepers ? "keepers" : "takers");
+  }
+}
+
+bool Server::all_done() const {
+  return std::none_of(sessions_.begin(), sessions_.end(), [](const auto& kv) { return kv.second.awaiting_done; });
+}
+
+std::int64_t Server::poll(std::int64_t now_ms) {
+  const auto& sp = params_.server;
+  if (!started_clock_) {
+    started_clock_ = true;
+    first_step_ms_ = now_ms;
+    next_cycle_ms_ = now_ms + sp.simulator_step;
+  }
+  if (finished_) return now_ms + sp.simulator_step;
+  if (!sp.synch_mode) {
+    while (now_ms >= next_cycle_ms_ && !finished_) {
+      run_cycle(now_ms);
+      next_cycle_ms_ += sp.simulator_step;
+      if (now_ms - next_cycle_ms_ > 10 * sp.simulator_step) next_cycle_ms_ = now_ms;  // fell far behind: resynchronise
+    }
+    return next_cycle_ms_;
+  }
+  if (think_outstanding_) {
+    if (!all_done()) {
+      if (now_ms - think_sent_ms_ < options_.synch_timeout_ms) return think_sent_ms_ + options_.synch_timeout_ms;
+      for (auto& [id, s] : sessions_)
+        if (s.awaiting_done) {
+          ++s.missed;
+          ++stats_.missed_cycles;
+          s.awaiting_done = false;
+          log_->warn("client {} sent no (done) for cycle {} within {} ms ({} in a row){}", id, sim_->state().time,
+                     options_.synch_timeout_ms, s.missed,
+                     s.missed >= options_.absent_after_missed ? ": no longer waited for" : "");
+        }
+    }
+    think_outstanding_ = false;
+    run_cycle(now_ms);
+    return now_ms;
+  }
+  // Nobody to wait for: free-run, except before kick-off with nobody connected (then at the idle period).
+  if (sessions_.empty() && sim_->state().play_mode == PlayMode::kBeforeKickOff) {
+    if (now_ms < next_cycle_ms_) return next_cycle_ms_;
+    next_cycle_ms_ = now_ms + options_.idle_cycle_ms;
+  }
+  run_cycle(now_ms);
+  return now_ms;
+}
+
+void Server::run_cycle(std::int64_t now_ms) {
+  try_start(now_ms);
+  std::vector<PlayerCommands> batch;
+  batch.reserve(pending_.size());
+  for (auto& p : pending_)
+    if (!p.commands.empty()) {
+      batch.push_back(std::move(p));
+      p.commands.clear();
+      p.player = batch.back().player;
+    }
+  const StepEvents events = sim_->step(batch);
+  ++stats_.cycles;
+  if (events.episode_end) {
+    const auto& e = *events.episode_end;
+    log_->debug("episode {}: {} -> {} ({} cycles, {})", e.episode, e.start, e.end, e.end - e.start, e.reason);
+    if (options_.max_episodes > 0 && sim_->episodes_ended() >= options_.max_episodes) {
+      finished_ = true;
+      log_->info("{} episodes played: finishing", sim_->episodes_ended());
+    }
+  }
+  send_cycle_output();
+  if (params_.server.synch_mode) think_sent_ms_ = now_ms;
+}
+
+void Server::send_cycle_output() {
+  const bool synch = params_.server.synch_mode;
+  const int time = sim_->state().time;
+  bool any_think = false;
+  for (ClientId client : order_) {
+    Session& s = sessions_[client];
+    if (s.kind == ClientKind::kPlayer) {
+      for (const auto& a : sim_->aural_sensations(s.player)) send_hear(client, s, a);
+      text_.clear();
+      encode_sense_body(sim_->body_sensation(s.player), s.version, text_);
+      send(client, text_);
+      for (int i = sim_->sees_due(s.player); i > 0; --i) {
+        sim_->visual_sensation(s.player, visual_);
+        text_.clear();
+        encode_see(visual_, s.version, text_);
+        send(client, text_);
+      }
+    } else {
+      for (const auto& a : sim_->trainer_aural()) send_hear(client, s, a);
+      if (s.eye) {
+        text_.clear();
+        encode_see_global(sim_->global_sensation(), s.version, text_);
+        send(client, text_);
+      }
+    }
+    const bool thinks = s.kind == ClientKind::kPlayer || s.eye;
+    if (synch && thinks) {
+      send(client, "(think)");
+      s.awaiting_done = s.missed < options_.absent_after_missed;
+      any_think = any_think || s.awaiting_done;
+    }
+  }
+  think_outstanding_ = any_think;
+  (void)time;
+}
+
+}  // namespace minisim::server

@@ -1,0 +1,124 @@
+// Server: the transport-independent core of minisim's server half. Datagrams (client id, text) in, datagrams out
+// through an Outbox; advanced by poll(now_ms) from whatever clock drives it (real time, synchronous, in-process).
+#pragma once
+
+#include <cstdint>
+#include <memory>
+#include <string>
+#include <string_view>
+#include <unordered_map>
+#include <vector>
+
+#include "minisim/core/episode_log.hpp"
+#include "minisim/core/match_params.hpp"
+#include "minisim/core/simulation.hpp"
+#include "minisim/server/command_parser.hpp"
+
+namespace spdlog {
+class logger;
+}
+
+namespace minisim::server {
+
+/// A client's identity as the transport assigns it (one per remote endpoint and port).
+using ClientId = std::uint32_t;
+
+/// Where the server's replies go. Texts carry no NUL; the transport adds the terminator rcssserver sends.
+class Outbox {
+ public:
+  virtual ~Outbox() = default;
+  /// Sends one datagram to a client.
+  virtual void send(ClientId client, std::string_view text) = 0;
+  /// Forgets a client (bye, refused init): its reply socket can be closed.
+  virtual void drop(ClientId client) = 0;
+};
+
+/// Behaviour that is not an rcssserver parameter.
+struct ServerOptions {
+  int max_episodes = 0;                 ///< finish after this many keepaway episodes (0: never)
+  std::int64_t synch_timeout_ms = 1250; ///< synchronous mode: a cycle goes on without a client after this (ms)
+  int absent_after_missed = 20;         ///< consecutive missed cycles after which a silent client is not waited for
+  std::int64_t idle_cycle_ms = 100;     ///< synchronous mode with nobody connected before kick-off: cycle period (ms)
+};
+
+/// Counters for logs, tests and benchmarks.
+struct ServerStats {
+  std::int64_t cycles = 0;              ///< steps run
+  std::int64_t datagrams_in = 0;
+  std::int64_t datagrams_out = 0;
+  std::int64_t bad_commands = 0;        ///< commands refused with an error reply
+  std::int64_t missed_cycles = 0;       ///< synchronous cycles that went on without a client's (done)
+};
+
+/// The server: sessions, handshake, command routing, per-cycle sensing, real-time and synchronous cycle rules.
+class Server {
+ public:
+  /// `params` must outlive the server. `seed` seeds the Simulation's random streams. `logger` may be null.
+  Server(const MatchParams& params, std::uint64_t seed, ServerOptions options, Outbox& outbox,
+         std::shared_ptr<spdlog::logger> logger);
+  ~Server();
+  Server(const Server&) = delete;
+  Server& operator=(const Server&) = delete;
+
+  /// Handles one datagram from `client` on a `kind` port at time `now_ms` (ms of the driving clock).
+  void receive(ClientKind kind, ClientId client, std::string_view datagram, std::int64_t now_ms);
+  /// Runs every cycle that is due at `now_ms`; returns the time (ms) of the next thing due.
+  std::int64_t poll(std::int64_t now_ms);
+  /// True once max_episodes episodes have ended.
+  bool finished() const { return finished_; }
+
+  /// Sets the keepaway episode log (passed on to the Simulation).
+  void set_episode_log(std::shared_ptr<EpisodeLog> log);
+  const Simulation& simulation() const { return *sim_; }
+  const ServerStats& stats() const { return stats_; }
+  /// Number of connected players.
+  int player_count() const;
+
+ private:
+  struct Session {
+    ClientKind kind = ClientKind::kPlayer;
+    int version = 3;
+    PlayerId player = 0;        ///< players only
+    Side side = Side::kNeutral; ///< players and online coaches
+    bool eye = false, ear = false;
+    bool awaiting_done = false; ///< think sent, done not yet received
+    int missed = 0;             ///< consecutive synchronous cycles without (done)
+  };
+
+  void handle_init(ClientKind kind, ClientId client, std::string_view datagram);
+  void send_parameters(ClientId client, int version);
+  void handle_player(ClientId client, Session& s, const cmd::ClientCommand& c);
+  void handle_coach(ClientId client, Session& s, const cmd::ClientCommand& c);
+  void run_cycle(std::int64_t now_ms);
+  void send_cycle_output();
+  void try_start(std::int64_t now_ms);
+  bool apply_trainer(const TrainerCommand& command);
+  void send_hear(ClientId client, const Session& s, const AuralSensation& a);
+  bool all_done() const;
+  void send(ClientId client, std::string_view text);
+  void drop(ClientId client);
+
+  const MatchParams& params_;
+  ServerOptions options_;
+  Outbox& outbox_;
+  std::shared_ptr<spdlog::logger> log_;
+  std::unique_ptr<Simulation> sim_;
+  CommandParser parser_;
+  ParsedCommands parsed_;
+  std::unordered_map<ClientId, Session> sessions_;
+  std::vector<ClientId> order_;                ///< clients in connection order (deterministic sending)
+  std::vector<PlayerCommands> pending_;        ///< per player id, commands for the next step
+  std::string text_;                           ///< reusable encode buffer
+  VisualSensation visual_;
+  ServerStats stats_;
+  bool started_clock_ = false;
+  std::int64_t first_step_ms_ = 0;
+  std::int64_t next_cycle_ms_ = 0;
+  std::int64_t think_sent_ms_ = 0;
+  bool think_outstanding_ = false;
+  bool start_requested_ = false;
+  bool start_wait_logged_ = false;
+  bool finished_ = false;
+};
+
+}  // namespace minisim::server

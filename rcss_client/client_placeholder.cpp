@@ -1,1 +1,0 @@
-// Placeholder translation unit until the client sources exist; removed by the first real source.

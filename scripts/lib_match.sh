@@ -1,0 +1,31 @@
+# Shared shell functions for scripts that run keepaway matches: free ports, the classic set-up, process clean-up.
+# Source it; it defines ka_free_port, ka_classic_server_args and ka_run_match.
+
+# Prints a UDP port P such that P, P+1 and P+2 are free on 127.0.0.1.
+ka_free_port() {
+  python3 - <<'PY'
+import random, socket
+for _ in range(200):
+    p = random.randint(20000, 60000)
+    socks = []
+    try:
+        for q in (p, p + 1, p + 2):
+            s = socket.socket(socket.AF_INET, socket.SOCK_DGRAM); s.bind(("127.0.0.1", q)); socks.append(s)
+        print(p); break
+    except OSError:
+        pass
+    finally:
+        for s in socks: s.close()
+PY
+}
+
+# The classic keepaway set-up of the literature, as rcssserver tokens. $1 = port, $2 = log dir.
+ka_classic_server_args() {
+  local port=$1 logdir=$2
+  echo "server::synch_mode=true server::keepaway=true server::keepaway_start=-1 server::keepaway_logging=true" \
+       "server::keepaway_log_dir=$logdir server::keepaway_log_fixed=true server::keepaway_log_fixed_name=kwy" \
+       "server::half_time=-1 server::use_offside=false server::forbid_kick_off_offside=false server::drop_ball_time=0" \
+       "server::stamina_inc_max=3500 server::synch_offset=80 server::visible_angle=360" \
+       "server::game_logging=false server::text_logging=false" \
+       "server::port=$port server::coach_port=$((port + 1)) server::olcoach_port=$((port + 2))"
+}

@@ -1,0 +1,101 @@
+// Benchmarks of in-process matches: simulated cycles/s per thread (3v2, full agent code) and episodes/s of the
+// in-process and process evaluators (their ratio is the speed-up); projects a thesis-default training run.
+#include <benchmark/benchmark.h>
+#include <spdlog/sinks/null_sink.h>
+
+#include <filesystem>
+#include <random>
+#include <unistd.h>
+
+#include "trainer/inprocess/in_process_evaluator.hpp"
+#include "trainer/inprocess/in_process_match.hpp"
+#include "trainer/policy_export.hpp"
+#include "trainer/process_evaluator.hpp"
+
+namespace {
+
+using namespace trainer;
+using namespace trainer::inprocess;
+
+constexpr double kThesisEpisodes = 200000.0;  // population 50, N_B 50, N_D 10, N_A 100, 200 generations, k 10
+
+// One server step plus every agent's decode, world model, decision and encode for it, hand-coded keepers.
+void BM_InProcessCycles(benchmark::State& state) {
+  MatchOptions o;
+  o.setup.seed = 42;
+  InProcessMatch match(std::move(o));
+  for (int i = 0; i < 50; ++i) match.advance();  // connect and kick off
+  const auto first = match.cycles();
+  for (auto _ : state) match.advance();
+  const auto cycles = match.cycles() - first;
+  state.counters["cycles_per_s"] = benchmark::Counter(static_cast<double>(cycles), benchmark::Counter::kIsRate);
+  state.counters["episodes"] = static_cast<double>(match.episodes().size());
+}
+BENCHMARK(BM_InProcessCycles)->Unit(benchmark::kMicrosecond)->MinTime(3.0);
+
+Genome bench_genome(const GenomeLayout& layout) {
+  std::mt19937_64 rng(5);
+  return random_genome(layout.gene_count(), GeneBounds{}, rng);
+}
+
+void report(benchmark::State& state, double episodes) {
+  state.counters["episodes_per_s"] = benchmark::Counter(episodes, benchmark::Counter::kIsRate);
+  state.counters["s_per_episode"] = benchmark::Counter(episodes, benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
+  state.counters["thesis_run_h"] =
+      benchmark::Counter(episodes / (kThesisEpisodes * 3600.0), benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
+}
+
+// Episodes/s of InProcessEvaluator with `jobs` threads: a batch of 2 x jobs evaluations of 10 episodes each.
+void BM_InProcessEvaluator(benchmark::State& state) {
+  const int jobs = static_cast<int>(state.range(0));
+  InProcessEvaluatorOptions o;
+  o.jobs = jobs;
+  InProcessEvaluator ev(o, nullptr);
+  const Genome g = bench_genome(o.layout);
+  double episodes = 0;
+  std::uint64_t seed = 1;
+  for (auto _ : state) {
+    std::vector<EvalRequest> reqs;
+    for (int i = 0; i < 2 * jobs; ++i) reqs.push_back({&g, 10, seed++, "bench"});
+    const auto r = ev.evaluate(reqs);
+    for (const auto& x : r) episodes += static_cast<double>(x.durations_s.size());
+  }
+  report(state, episodes);
+}
+BENCHMARK(BM_InProcessEvaluator)->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond)->UseRealTime()->MinTime(5.0);
+
+// Episodes/s of ProcessEvaluator (build/bin/minisim + 5 keepaway_player processes over UDP), same batches.
+void BM_ProcessEvaluator(benchmark::State& state) {
+  const int jobs = static_cast<int>(state.range(0));
+  const std::string bin = KA_BIN_DIR;
+  ProcessEvaluatorOptions o;
+  o.server_cmd = {bin + "/minisim"};
+  o.player_cmd = {bin + "/keepaway_player"};
+  o.jobs = jobs;
+  // keepaway_start -1 waits for a trainer's (start), which the process evaluator does not send: start at once.
+  o.server_args = {"server::keepaway_start=0"};
+  o.work_dir = std::filesystem::temp_directory_path() / ("ka_bench_proc_" + std::to_string(::getpid()));
+  const GenomeLayout layout;
+  o.write_policy = [layout](const Genome& g, const std::filesystem::path& p) { write_genome_policy(layout, g, p); };
+  auto log = std::make_shared<spdlog::logger>("bench", std::make_shared<spdlog::sinks::null_sink_mt>());
+  ProcessEvaluator ev(o, log);
+  const Genome g = bench_genome(layout);
+  double episodes = 0;
+  std::uint64_t seed = 1;
+  for (auto _ : state) {
+    std::vector<EvalRequest> reqs;
+    for (int i = 0; i < 2 * jobs; ++i) reqs.push_back({&g, 10, seed++, "bench" + std::to_string(seed)});
+    try {
+      const auto r = ev.evaluate(reqs);
+      for (const auto& x : r) episodes += static_cast<double>(x.durations_s.size());
+    } catch (const std::exception& e) {
+      state.SkipWithError(e.what());
+      break;
+    }
+  }
+  report(state, episodes);
+  std::filesystem::remove_all(o.work_dir);
+}
+BENCHMARK(BM_ProcessEvaluator)->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond)->UseRealTime()->Iterations(2);
+
+}  // namespace

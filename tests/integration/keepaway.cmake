@@ -1,0 +1,7 @@
+# Integration test of keepaway_player: 3 keepers and 2 takers (processes) on minisim over UDP, synchronous mode.
+if(TARGET minisim AND TARGET keepaway_player)
+  ka_add_test(keepaway_integration_test
+    SOURCES ${CMAKE_CURRENT_LIST_DIR}/keepaway/match_test.cpp
+    LIBS ka_options)
+  add_dependencies(keepaway_integration_test minisim keepaway_player)
+endif()

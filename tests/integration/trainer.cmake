@@ -1,0 +1,13 @@
+# Integration tests of the trainer executable: flags, end-to-end runs (fake server; minisim when built), resume
+# after a stop or a SIGKILL, crash-and-hang retry through the executable.
+ka_add_test(trainer_integration_test
+  SOURCES ${CMAKE_CURRENT_LIST_DIR}/trainer/trainer_cli_test.cpp
+  LIBS trainer_core)
+add_dependencies(trainer_integration_test trainer)
+target_compile_definitions(trainer_integration_test PRIVATE
+  KA_TRAINER_TEST_DIR="${PROJECT_SOURCE_DIR}/tests/trainer"
+  KA_PLOT_SCRIPT="${PROJECT_SOURCE_DIR}/scripts/plot_learning_curve")
+if(TARGET minisim AND TARGET keepaway_player)
+  add_dependencies(trainer_integration_test minisim keepaway_player)
+  target_compile_definitions(trainer_integration_test PRIVATE KA_HAVE_MINISIM=1)
+endif()

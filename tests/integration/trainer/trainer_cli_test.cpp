@@ -1,0 +1,193 @@
+// Integration tests of build/bin/trainer: usage errors, short end-to-end runs, resume (stop and SIGKILL) giving
+// the uninterrupted result, and a crash-and-hang retry with a fake server.
+#include <gtest/gtest.h>
+#include <signal.h>
+#include <unistd.h>
+
+#include <chrono>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <thread>
+
+#include <nlohmann/json.hpp>
+
+#include "keepaway_agent/policy_file.hpp"
+#include "trainer/subprocess.hpp"
+
+namespace {
+
+namespace fs = std::filesystem;
+
+const std::string kTrainer = std::string(KA_BIN_DIR) + "/trainer";
+const std::string kFakes = KA_TRAINER_TEST_DIR;
+
+std::string slurp(const fs::path& p) {
+  std::ifstream in(p);
+  std::stringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+/// generations.csv without its last (wall seconds) column.
+std::string deterministic_columns(const fs::path& csv) {
+  std::istringstream in(slurp(csv));
+  std::string out;
+  for (std::string line; std::getline(in, line);) out += line.substr(0, line.rfind(',')) + "\n";
+  return out;
+}
+
+class TrainerCli : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    root_ = fs::temp_directory_path() / ("trainer_cli_" + std::to_string(::getpid()) + "_" +
+                                         ::testing::UnitTest::GetInstance()->current_test_info()->name());
+    fs::remove_all(root_);
+    fs::create_directories(root_);
+  }
+  void TearDown() override {
+    if (!HasFailure()) fs::remove_all(root_);
+  }
+  /// Runs the trainer to completion with `args`; returns its exit status; output in root_/NAME.out.
+  int run(const std::vector<std::string>& args, const std::string& name = "trainer") {
+    std::vector<std::string> argv{kTrainer};
+    argv.insert(argv.end(), args.begin(), args.end());
+    trainer::ChildProcess p(argv, root_, root_ / (name + ".out"));
+    const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(120);
+    while (!p.poll() && std::chrono::steady_clock::now() < deadline) {
+      std::this_thread::sleep_for(std::chrono::milliseconds(10));
+    }
+    const trainer::ExitInfo e = p.stop();
+    return e.signalled ? 128 + e.code : e.code;
+  }
+  std::string output(const std::string& name = "trainer") const { return slurp(root_ / (name + ".out")); }
+  /// A short run on the fake server: population 6, 2 generations (or `small`: population 2, 1 generation).
+  std::vector<std::string> fake_server_run(const fs::path& out, const std::string& mode,
+                                           const std::string& delay = "0", bool small = false) const {
+    return {"--out", out.string(), "--seed", "3", "--population", small ? "2" : "6", "--generations",
+            small ? "1" : "2", "--nb", "2", "--nd", "1", "--na", "2", "--best-list", small ? "1" : "2", "--jobs",
+            "2", "--server-cmd", kFakes + "/fake_server.sh --mode " + mode + " --delay " + delay, "--player-cmd",
+            kFakes + "/fake_player.sh", "--connect-wait", "gap", "--kickoff", "server", "--launch-gap-ms", "0",
+            "--match-timeout", small ? "1" : "2", "--plot-script", KA_PLOT_SCRIPT};
+  }
+  fs::path root_;
+};
+
+TEST_F(TrainerCli, HelpAndUsageErrors) {
+  EXPECT_EQ(run({"--help"}), 0);
+  EXPECT_NE(output().find("--population"), std::string::npos);
+  EXPECT_EQ(run({"--out", (root_ / "x").string(), "--population", "1"}), 2);
+  EXPECT_NE(output().find("--population 1 is out of range"), std::string::npos) << output();
+  EXPECT_EQ(run({"--out", (root_ / "x").string(), "--crossover-rate", "2"}), 2);
+  EXPECT_NE(output().find("--crossover-rate 2"), std::string::npos) << output();
+  EXPECT_EQ(run({"--out", (root_ / "x").string(), "--best-list", "60"}), 2);
+  EXPECT_EQ(run({"--out", (root_ / "x").string(), "--evaluator", "magic"}), 2);
+  EXPECT_EQ(run({"--out", (root_ / "x").string(), "--jobs", "0"}), 2);
+  EXPECT_EQ(run({"--population", "6"}), 2);  // neither --out nor --resume
+  EXPECT_EQ(run({"--resume", (root_ / "nothing").string()}), 1);
+  EXPECT_NE(output().find("no checkpoint"), std::string::npos) << output();
+}
+
+TEST_F(TrainerCli, EndToEndWithAFakeServer) {
+  const fs::path out = root_ / "run";
+  ASSERT_EQ(run(fake_server_run(out, "ok")), 0) << output();
+  for (const char* f : {"checkpoint.json", "generations.csv", "best_policy.json", "result.json", "trainer.log"}) {
+    EXPECT_TRUE(fs::exists(out / f)) << f;
+  }
+  const std::string csv = slurp(out / "generations.csv");
+  EXPECT_EQ(std::count(csv.begin(), csv.end(), '\n'), 4) << csv;  // header + generations 0, 1, 2
+  const keepaway::PolicyFile policy = keepaway::load_policy_file(out / "best_policy.json");
+  EXPECT_EQ(policy.provenance.trainer_seed, std::optional<std::uint64_t>(3));
+  EXPECT_EQ(policy.layer_sizes, (std::vector<int>{13, 3}));
+  const auto result = nlohmann::json::parse(slurp(out / "result.json"));
+  EXPECT_EQ(result.at("best_episodes").get<int>(), 2);
+  EXPECT_EQ(result.at("generations").get<int>(), 2);
+  EXPECT_NE(output().find("generation 2/2"), std::string::npos) << output();
+  EXPECT_NE(output().find("ETA"), std::string::npos);
+  if (std::system("command -v gnuplot > /dev/null 2>&1") == 0) {
+    EXPECT_TRUE(fs::exists(out / "learning_curve.png"));
+  }
+  EXPECT_EQ(run(fake_server_run(out, "ok"), "again"), 1);  // refuses to overwrite a run
+  EXPECT_NE(output("again").find("--resume"), std::string::npos);
+}
+
+TEST_F(TrainerCli, EndToEndOnMinisim) {
+#ifndef KA_HAVE_MINISIM
+  GTEST_SKIP() << "minisim and keepaway_player are not built";
+#else
+  const fs::path out = root_ / "run";
+  ASSERT_EQ(run({"--out", out.string(), "--seed", "4", "--population", "6", "--generations", "2", "--nb", "2",
+                 "--nd", "1", "--na", "2", "--best-list", "2", "--jobs", "2", "--match-timeout", "60",
+                 "--plot-script", KA_PLOT_SCRIPT}),
+            0)
+      << output();
+  const auto result = nlohmann::json::parse(slurp(out / "result.json"));
+  EXPECT_GT(result.at("best_fitness").get<double>(), 0.0);
+  EXPECT_GE(result.at("episodes").get<int>(), 6 * 2 + 2 * 6 * 1 + 2 * 2);  // pre + generations + post (+ re-checks)
+  EXPECT_NO_THROW(keepaway::load_policy_file(out / "best_policy.json"));
+#endif
+}
+
+TEST_F(TrainerCli, StopAndResumeGiveTheUninterruptedRun) {
+  const std::vector<std::string> common{"--evaluator", "fake", "--seed", "17", "--population", "10",
+                                        "--generations", "5", "--nb", "4", "--nd", "2", "--na", "5",
+                                        "--best-list", "3", "--plot-script", ""};
+  std::vector<std::string> full{"--out", (root_ / "full").string()};
+  full.insert(full.end(), common.begin(), common.end());
+  ASSERT_EQ(run(full, "full"), 0) << output("full");
+  std::vector<std::string> part{"--out", (root_ / "part").string(), "--stop-after-generation", "1"};
+  part.insert(part.end(), common.begin(), common.end());
+  ASSERT_EQ(run(part, "part"), 0) << output("part");
+  EXPECT_FALSE(fs::exists(root_ / "part" / "result.json"));
+  ASSERT_EQ(run({"--resume", (root_ / "part").string()}, "resume"), 0) << output("resume");
+  EXPECT_EQ(deterministic_columns(root_ / "full" / "generations.csv"),
+            deterministic_columns(root_ / "part" / "generations.csv"));
+  const auto a = nlohmann::json::parse(slurp(root_ / "full" / "result.json"));
+  const auto b = nlohmann::json::parse(slurp(root_ / "part" / "result.json"));
+  EXPECT_EQ(a.at("best_id"), b.at("best_id"));
+  EXPECT_EQ(a.at("best_fitness"), b.at("best_fitness"));
+  EXPECT_EQ(keepaway::load_policy_file(root_ / "full" / "best_policy.json").blocks,
+            keepaway::load_policy_file(root_ / "part" / "best_policy.json").blocks);
+}
+
+TEST_F(TrainerCli, KilledDuringARunResumesToTheSameResult) {
+  const fs::path full = root_ / "full";
+  ASSERT_EQ(run(fake_server_run(full, "ok"), "full"), 0) << output("full");
+
+  const fs::path killed = root_ / "killed";
+  std::vector<std::string> argv{kTrainer};
+  const auto args = fake_server_run(killed, "ok", "0.05");
+  argv.insert(argv.end(), args.begin(), args.end());
+  {
+    trainer::ChildProcess p(argv, root_, root_ / "killed.out");
+    const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(60);
+    int generation = -1;
+    while (generation < 1 && !p.poll() && std::chrono::steady_clock::now() < deadline) {
+      std::this_thread::sleep_for(std::chrono::milliseconds(5));
+      const auto j = nlohmann::json::parse(slurp(killed / "checkpoint.json"), nullptr, false);
+      if (!j.is_discarded() && j.contains("state")) generation = j["state"]["generation"].get<int>();
+    }
+    ASSERT_GE(generation, 1) << slurp(root_ / "killed.out");
+    ::kill(-p.pid(), SIGKILL);  // the trainer and any match it is running
+    p.stop();
+  }
+  ASSERT_EQ(run({"--resume", killed.string()}, "resume"), 0) << output("resume");
+  EXPECT_EQ(deterministic_columns(full / "generations.csv"), deterministic_columns(killed / "generations.csv"));
+  EXPECT_EQ(nlohmann::json::parse(slurp(full / "result.json")).at("best_fitness"),
+            nlohmann::json::parse(slurp(killed / "result.json")).at("best_fitness"));
+}
+
+TEST_F(TrainerCli, CrashAndHangAreRetriedOnceThenStopTheRun) {
+  ASSERT_EQ(run(fake_server_run(root_ / "crash_once", "crash-once", "0", true), "crash_once"), 0) << output("crash_once");
+  EXPECT_NE(output("crash_once").find("retrying once"), std::string::npos);
+  ASSERT_EQ(run(fake_server_run(root_ / "hang_once", "hang-once", "0", true), "hang_once"), 0) << output("hang_once");
+  EXPECT_NE(output("hang_once").find("timed out"), std::string::npos);
+
+  EXPECT_EQ(run(fake_server_run(root_ / "crash", "crash", "0", true), "crash"), 1);
+  const std::string msg = output("crash");
+  EXPECT_NE(msg.find("failed twice"), std::string::npos) << msg;
+  EXPECT_NE(msg.find((root_ / "crash" / "matches").string()), std::string::npos) << msg;
+  EXPECT_FALSE(fs::exists(root_ / "crash" / "result.json"));
+}
+
+}  // namespace

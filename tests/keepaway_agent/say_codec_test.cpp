@@ -1,0 +1,52 @@
+// Tests of the say codec and of the command text a cycle produces.
+#include "keepaway_agent/actions.hpp"
+#include "keepaway_agent/say_codec.hpp"
+
+#include <gtest/gtest.h>
+
+namespace keepaway {
+namespace {
+
+TEST(SayCodec, RoundTripWithinResolution) {
+  const SayInfo in{{-7.31, 4.02}, {1.25, -0.4}, {9.99, -9.5}};
+  const std::string s = encode_say(in);
+  ASSERT_EQ(s.size(), kSayLength);
+  for (char c : s) EXPECT_TRUE(std::isalnum(static_cast<unsigned char>(c))) << s;
+  const auto out = decode_say(s);
+  ASSERT_TRUE(out.has_value());
+  EXPECT_NEAR(out->ball_pos.x, -7.31, 0.02);
+  EXPECT_NEAR(out->ball_pos.y, 4.02, 0.02);
+  EXPECT_NEAR(out->ball_vel.x, 1.25, 0.05);
+  EXPECT_NEAR(out->ball_vel.y, -0.4, 0.05);
+  EXPECT_NEAR(out->self_pos.x, 9.99, 0.02);
+  EXPECT_NEAR(out->self_pos.y, -9.5, 0.02);
+  EXPECT_TRUE(decode_say("\"" + s + "\"").has_value());
+}
+
+TEST(SayCodec, ClampsAndRefusesForeignText) {
+  const auto out = decode_say(encode_say({{100, -100}, {9, -9}, {0, 0}}));
+  ASSERT_TRUE(out.has_value());
+  EXPECT_NEAR(out->ball_pos.x, 60.0, 1e-9);
+  EXPECT_NEAR(out->ball_pos.y, -40.0, 1e-9);
+  EXPECT_NEAR(out->ball_vel.x, 3.0, 1e-9);
+  EXPECT_FALSE(decode_say("short").has_value());
+  EXPECT_FALSE(decode_say("0123456789a").has_value());
+  EXPECT_FALSE(decode_say("01234 6789").has_value());
+}
+
+TEST(FormatCommands, WritesRcssserverGrammar) {
+  CycleCommands c;
+  EXPECT_EQ(format_commands(c), "");
+  c.body = BodyCommand::dash(100);
+  c.turn_neck_deg = -12.5;
+  c.say = "abc";
+  EXPECT_EQ(format_commands(c), "(dash 100)(turn_neck -12.5)(say \"abc\")");
+  c = {};
+  c.body = BodyCommand::kick(37.123456789, -90.0);
+  EXPECT_EQ(format_commands(c), "(kick 37.1235 -90)");
+  c.body = BodyCommand::turn(1e-9);
+  EXPECT_EQ(format_commands(c), "(turn 0)");
+}
+
+}  // namespace
+}  // namespace keepaway

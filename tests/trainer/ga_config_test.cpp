@@ -1,0 +1,81 @@
+// Tests of GaConfig: thesis defaults, a table of invalid values (message names the flag), JSON round trip.
+#include "trainer/ga_config.hpp"
+
+#include <gtest/gtest.h>
+
+#include <functional>
+
+namespace trainer {
+namespace {
+
+TEST(GaConfig, ThesisDefaults) {
+  const GaConfig c;
+  EXPECT_EQ(c.population, 50);
+  EXPECT_DOUBLE_EQ(c.mutation_rate, 0.1);
+  EXPECT_DOUBLE_EQ(c.crossover_rate, 0.5);
+  EXPECT_EQ(c.episodes_best, 50);
+  EXPECT_EQ(c.episodes_generation, 10);
+  EXPECT_EQ(c.episodes_final, 100);
+  EXPECT_EQ(c.max_generations, 200);
+  EXPECT_EQ(c.convergence_limit, 50);
+  EXPECT_EQ(c.best_list_size, 10);
+  EXPECT_EQ(c.layout.gene_count(), 117u);
+  EXPECT_NO_THROW(c.validate());
+}
+
+TEST(GaConfig, InvalidValuesNameTheFlag) {
+  const std::vector<std::pair<std::function<void(GaConfig&)>, std::string>> table = {
+      {[](GaConfig& c) { c.population = 1; }, "--population 1"},
+      {[](GaConfig& c) { c.mutation_rate = 1.5; }, "--mutation-rate 1.5"},
+      {[](GaConfig& c) { c.mutation_sigma = 0.0; }, "--mutation-sigma 0"},
+      {[](GaConfig& c) { c.crossover_rate = -0.1; }, "--crossover-rate -0.1"},
+      {[](GaConfig& c) { c.episodes_best = 0; }, "--nb 0"},
+      {[](GaConfig& c) { c.episodes_generation = 0; }, "--nd 0"},
+      {[](GaConfig& c) { c.episodes_final = -3; }, "--na -3"},
+      {[](GaConfig& c) { c.max_generations = -1; }, "--generations -1"},
+      {[](GaConfig& c) { c.convergence_limit = 0; }, "--convergence 0"},
+      {[](GaConfig& c) { c.best_list_size = 51; }, "--best-list 51"},
+      {[](GaConfig& c) { c.bounds.hi = -2.0; }, "--gene-max -2"},
+      {[](GaConfig& c) { c.layout.keepers = 1; }, "--keepers 1"},
+      {[](GaConfig& c) { c.layout.takers = 0; }, "--takers 0"},
+      {[](GaConfig& c) { c.layout.hidden_sizes = {0}; }, "--hidden 0"},
+  };
+  for (const auto& [mutate, expected] : table) {
+    GaConfig c;
+    mutate(c);
+    try {
+      c.validate();
+      ADD_FAILURE() << "accepted: " << expected;
+    } catch (const std::invalid_argument& e) {
+      EXPECT_NE(std::string(e.what()).find(expected), std::string::npos) << e.what();
+      EXPECT_NE(std::string(e.what()).find("allowed"), std::string::npos) << e.what();
+    }
+  }
+}
+
+TEST(GaConfig, JsonRoundTripAndUnknownKeys) {
+  GaConfig c;
+  c.seed = 99;
+  c.population = 20;
+  c.layout.hidden_sizes = {4};
+  c.layout.biases = true;
+  EXPECT_EQ(ga_config_from_json(to_json(c)), c);
+  EXPECT_THROW(ga_config_from_json(nlohmann::json{{"popluation", 3}}), std::invalid_argument);
+  EXPECT_THROW(ga_config_from_json(nlohmann::json{{"population", "many"}}), std::invalid_argument);
+}
+
+TEST(GenomeLayout, GeneCounts) {
+  GenomeLayout l;
+  EXPECT_EQ(l.inputs(), 13);
+  EXPECT_EQ(l.gene_count(), 3u * 13u * 3u);
+  l.biases = true;
+  EXPECT_EQ(l.gene_count(), 3u * (13u * 3u + 3u));
+  l.hidden_sizes = {5};
+  EXPECT_EQ(l.genes_per_keeper(), 13u * 5u + 5u + 5u * 3u + 3u);
+  GenomeLayout four{4, 3, {}, false};
+  EXPECT_EQ(four.inputs(), 19);
+  EXPECT_EQ(four.gene_count(), 4u * 19u * 4u);
+}
+
+}  // namespace
+}  // namespace trainer

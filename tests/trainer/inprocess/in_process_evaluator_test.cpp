@@ -1,0 +1,58 @@
+// Tests of InProcessEvaluator: sizes, determinism across job counts and batch order, option checks.
+#include <gtest/gtest.h>
+
+#include <random>
+
+#include "trainer/inprocess/in_process_evaluator.hpp"
+
+namespace trainer::inprocess {
+namespace {
+
+Genome genome(std::uint64_t seed, const GenomeLayout& layout) {
+  std::mt19937_64 rng(seed);
+  return random_genome(layout.gene_count(), GeneBounds{}, rng);
+}
+
+InProcessEvaluatorOptions opts(int jobs) {
+  InProcessEvaluatorOptions o;
+  o.jobs = jobs;
+  return o;
+}
+
+TEST(InProcessEvaluator, ResultsDependOnlyOnGenomeAndSeed) {
+  const GenomeLayout layout;
+  const Genome g1 = genome(1, layout), g2 = genome(2, layout);
+  std::vector<EvalRequest> reqs = {{&g1, 3, 10, "a"}, {&g2, 2, 20, "b"}, {&g1, 3, 30, "c"}, {&g1, 3, 10, "d"}};
+  InProcessEvaluator one(opts(1), nullptr), two(opts(2), nullptr);
+  const auto r1 = one.evaluate(reqs);
+  const auto r2 = two.evaluate(reqs);
+  ASSERT_EQ(r1.size(), 4u);
+  EXPECT_EQ(r1[0].durations_s.size(), 3u);
+  EXPECT_EQ(r1[1].durations_s.size(), 2u);
+  for (std::size_t i = 0; i < r1.size(); ++i) EXPECT_EQ(r1[i].durations_s, r2[i].durations_s) << i;
+  EXPECT_EQ(r1[0].durations_s, r1[3].durations_s);  // same genome and seed
+  EXPECT_NE(r1[0].durations_s, r1[2].durations_s);  // another seed
+  for (double d : r1[0].durations_s) EXPECT_GT(d, 0.0);
+  // Batch order does not matter.
+  std::vector<EvalRequest> reversed(reqs.rbegin(), reqs.rend());
+  const auto r3 = two.evaluate(reversed);
+  for (std::size_t i = 0; i < r1.size(); ++i) EXPECT_EQ(r3[r1.size() - 1 - i].durations_s, r1[i].durations_s);
+}
+
+TEST(InProcessEvaluator, RefusesBadOptionsAndRequests) {
+  EXPECT_THROW(InProcessEvaluator(opts(0), nullptr), std::invalid_argument);
+  InProcessEvaluatorOptions o = opts(1);
+  o.server_args = {"server::keepaway_width=-3"};
+  EXPECT_THROW(InProcessEvaluator(o, nullptr), std::invalid_argument);
+  InProcessEvaluator ev(opts(1), nullptr);
+  std::vector<EvalRequest> bad = {{nullptr, 3, 1, "x"}};
+  EXPECT_THROW(ev.evaluate(bad), EvaluationError);
+  const GenomeLayout layout;
+  const Genome wrong{std::vector<double>(5, 0.0)};
+  std::vector<EvalRequest> short_genome = {{&wrong, 1, 1, "y"}};
+  EXPECT_THROW(ev.evaluate(short_genome), EvaluationError);
+  EXPECT_EQ(ev.name(), "inprocess");
+}
+
+}  // namespace
+}  // namespace trainer::inprocess

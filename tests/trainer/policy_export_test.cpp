@@ -1,0 +1,59 @@
+// Tests of genome -> policy file mapping: gene order, biases, scaling, and a save/load round trip.
+#include "trainer/policy_export.hpp"
+
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <numeric>
+
+#include <unistd.h>
+
+namespace trainer {
+namespace {
+
+Genome numbered(std::size_t n) {
+  Genome g;
+  g.genes.resize(n);
+  std::iota(g.genes.begin(), g.genes.end(), 0.0);
+  for (double& x : g.genes) x /= 1000.0;
+  return g;
+}
+
+TEST(PolicyExport, GeneOrderIsKeeperThenRowMajorWeights) {
+  const GenomeLayout layout;
+  const Genome g = numbered(117);
+  const keepaway::PolicyFile p = genome_to_policy(layout, g);
+  ASSERT_EQ(p.blocks.size(), 3u);
+  EXPECT_EQ(p.layer_sizes, (std::vector<int>{13, 3}));
+  const auto& k2 = p.block_for(2)->layers.at(0);
+  EXPECT_DOUBLE_EQ(k2.weights.at(0), 39 / 1000.0);            // keeper 2 starts at gene 39
+  EXPECT_DOUBLE_EQ(k2.weights.at(13 + 4), (39 + 17) / 1000.0);  // row 1 (pass to K2), input 4
+  EXPECT_EQ(k2.biases, (std::vector<double>{0.0, 0.0, 0.0}));
+  ASSERT_TRUE(p.input_scaling.has_value());
+  EXPECT_DOUBLE_EQ(p.input_scaling->scale.at(0), 0.1);
+  EXPECT_DOUBLE_EQ(p.input_scaling->scale.at(12), 1.0 / 90.0);
+  EXPECT_DOUBLE_EQ(p.input_scaling->scale.at(10), 0.1);
+  EXPECT_EQ(policy_to_genome(layout, p), g);
+  EXPECT_THROW(genome_to_policy(layout, numbered(116)), std::invalid_argument);
+}
+
+TEST(PolicyExport, BiasesAndHiddenLayersRoundTripThroughAFile) {
+  GenomeLayout layout;
+  layout.biases = true;
+  layout.hidden_sizes = {4};
+  const Genome g = numbered(layout.gene_count());
+  keepaway::Provenance prov;
+  prov.trainer_seed = 5;
+  prov.fitness = 12.5;
+  const auto path = std::filesystem::temp_directory_path() / ("trainer_policy_test_" + std::to_string(::getpid()) + ".json");
+  write_genome_policy(layout, g, path, prov);
+  const keepaway::PolicyFile loaded = keepaway::load_policy_file(path);
+  std::filesystem::remove(path);
+  EXPECT_EQ(loaded.layer_sizes, (std::vector<int>{13, 4, 3}));
+  EXPECT_EQ(loaded.provenance.trainer_seed, std::optional<std::uint64_t>(5));
+  EXPECT_EQ(policy_to_genome(layout, loaded), g);
+  EXPECT_DOUBLE_EQ(loaded.block_for(1)->layers.at(0).biases.at(0), 52 / 1000.0);  // after 13 x 4 weights
+}
+
+}  // namespace
+}  // namespace trainer

@@ -1,0 +1,215 @@
+// Tests of the three-phase schedule with a deterministic fake evaluator: episode counts per phase, best-list
+// re-evaluation, stopping rules, determinism, and resume from a JSON checkpoint.
+#include "trainer/three_phase.hpp"
+
+#include <gtest/gtest.h>
+#include <spdlog/sinks/null_sink.h>
+
+#include "trainer/fake_evaluator.hpp"
+#include "trainer/run_files.hpp"
+
+namespace trainer {
+namespace {
+
+std::shared_ptr<spdlog::logger> quiet() {
+  return std::make_shared<spdlog::logger>("test", std::make_shared<spdlog::sinks::null_sink_mt>());
+}
+
+/// Records every request (episodes and labels) and forwards to a FakeEvaluator.
+class RecordingEvaluator final : public Evaluator {
+ public:
+  std::vector<EvalResult> evaluate(std::span<const EvalRequest> requests) override {
+    batches.emplace_back();
+    for (const auto& r : requests) batches.back().push_back({r.episodes, r.seed, r.label});
+    return fake.evaluate(requests);
+  }
+  std::string name() const override { return "recording"; }
+  struct Seen {
+    int episodes;
+    std::uint64_t seed;
+    std::string label;
+  };
+  std::vector<std::vector<Seen>> batches;
+  FakeEvaluator fake;
+};
+
+GaConfig small_config() {
+  GaConfig c;
+  c.seed = 11;
+  c.population = 12;
+  c.episodes_best = 5;
+  c.episodes_generation = 2;
+  c.episodes_final = 7;
+  c.max_generations = 6;
+  c.convergence_limit = 50;
+  c.best_list_size = 3;
+  return c;
+}
+
+TEST(ThreePhaseGa, PreEvolutionMeasuresEveryoneWithNbAndSeedsTheBestList) {
+  RecordingEvaluator ev;
+  ThreePhaseGa ga(small_config(), ev, quiet());
+  GaState s = ga.initial_state();
+  ga.step(s);
+  ASSERT_EQ(ev.batches.size(), 1u);
+  ASSERT_EQ(ev.batches[0].size(), 12u);
+  for (const auto& r : ev.batches[0]) EXPECT_EQ(r.episodes, 5);
+  EXPECT_EQ(ev.batches[0][0].label, "g0-id1-nb");
+  EXPECT_EQ(s.phase, Phase::kEvolution);
+  ASSERT_EQ(s.best_list.size(), 3u);
+  ASSERT_EQ(s.population.size(), 12u);
+  for (const auto& ind : s.population) EXPECT_EQ(ind.genome.genes.size(), 117u);
+  const auto order = rank_by_fitness(s.population);
+  for (std::size_t i = 0; i < 3; ++i) EXPECT_EQ(s.best_list[i].id, s.population[order[i]].id);
+  ASSERT_EQ(s.history.size(), 1u);
+  EXPECT_EQ(s.history[0].evaluations, 12);
+  EXPECT_EQ(s.history[0].episodes, 60);
+  EXPECT_DOUBLE_EQ(s.history[0].best_list_max, s.population[order[0]].fitness);
+  EXPECT_DOUBLE_EQ(s.history[0].best_list_min, s.population[order[2]].fitness);
+}
+
+TEST(ThreePhaseGa, GenerationMeasuresWithNdAndReMeasuresOnlyCandidatesWithNb) {
+  RecordingEvaluator ev;
+  ThreePhaseGa ga(small_config(), ev, quiet());
+  GaState s = ga.initial_state();
+  ga.step(s);
+  const double min_before = s.best_list.back().fitness;
+  ga.step(s);
+  ASSERT_GE(ev.batches.size(), 2u);
+  ASSERT_EQ(ev.batches[1].size(), 12u);
+  for (const auto& r : ev.batches[1]) EXPECT_EQ(r.episodes, 2);
+  std::size_t beat = 0;
+  for (const auto& ind : s.population) beat += ind.fitness > min_before ? 1 : 0;
+  const std::size_t expected_candidates = std::min<std::size_t>(beat, 3);
+  const std::size_t rechecked = ev.batches.size() == 3 ? ev.batches[2].size() : 0;
+  EXPECT_EQ(rechecked, expected_candidates);
+  if (rechecked > 0) {
+    for (const auto& r : ev.batches[2]) EXPECT_EQ(r.episodes, 5);
+  }
+  EXPECT_EQ(s.history.back().evaluations, static_cast<std::int64_t>(12 + rechecked));
+  EXPECT_EQ(s.history.back().episodes, static_cast<std::int64_t>(24 + 5 * rechecked));
+  for (const auto& b : s.best_list) EXPECT_EQ(b.episodes, 5);  // the list only holds N_B measurements
+  EXPECT_GE(s.best_list.back().fitness, min_before);
+}
+
+TEST(ThreePhaseGa, RunsToMaxGenerationsThenPostEvolutionWithNa) {
+  RecordingEvaluator ev;
+  ThreePhaseGa ga(small_config(), ev, quiet());
+  GaState s = ga.initial_state();
+  ga.evolve(s);
+  EXPECT_EQ(s.phase, Phase::kDone);
+  EXPECT_EQ(s.generation, 6);
+  EXPECT_EQ(s.stop_reason, "max generations");
+  EXPECT_EQ(s.history.size(), 7u);
+  ASSERT_EQ(ev.batches.back().size(), 3u);
+  for (const auto& r : ev.batches.back()) EXPECT_EQ(r.episodes, 7);
+  const Individual& best = ThreePhaseGa::result(s);
+  EXPECT_EQ(best.episodes, 7);
+  for (const auto& f : s.final_scores) EXPECT_LE(f.fitness, best.fitness);
+}
+
+TEST(ThreePhaseGa, StopsWhenTheBestHasNotImprovedForTheConvergenceLimit) {
+  GaConfig c = small_config();
+  c.max_generations = 100;
+  c.convergence_limit = 3;
+  c.mutation_rate = 0.0;
+  c.crossover_rate = 0.0;  // children are copies: the best list cannot improve without noise
+  FakeEvaluator::Options o;
+  o.noise_s = 0.0;
+  FakeEvaluator ev(o);
+  ThreePhaseGa ga(c, ev, quiet());
+  GaState s = ga.initial_state();
+  ga.evolve(s);
+  EXPECT_EQ(s.stop_reason, "converged");
+  EXPECT_EQ(s.generation, 3);
+}
+
+TEST(ThreePhaseGa, ImprovesOnTheFakeLandscape) {
+  for (const bool window : {false, true}) {
+    GaConfig c = small_config();
+    c.population = 30;
+    c.max_generations = 40;
+    c.roulette_window = window;
+    FakeEvaluator ev;
+    ThreePhaseGa ga(c, ev, quiet());
+    GaState s = ga.initial_state();
+    ga.evolve(s);
+    // Raw roulette (the thesis) has little pressure when fitnesses are close; windowing much more.
+    EXPECT_GT(s.history.back().best_list_max, s.history.front().best_list_max + (window ? 3.0 : 0.3)) << window;
+    if (window) {
+      EXPECT_GT(s.history.back().mean, s.history.front().mean + 3.0);
+    }
+  }
+}
+
+TEST(ThreePhaseGa, SameSeedSameRunDifferentSeedDifferentRun) {
+  FakeEvaluator ev;
+  GaConfig c = small_config();
+  ThreePhaseGa a(c, ev, quiet());
+  GaState sa = a.initial_state();
+  a.evolve(sa);
+  GaState sb = a.initial_state();
+  a.evolve(sb);
+  EXPECT_EQ(sa, sb);
+  EXPECT_EQ(generations_csv(sa.history), generations_csv(sb.history));
+  c.seed = 12;
+  ThreePhaseGa other(c, ev, quiet());
+  GaState sc = other.initial_state();
+  other.evolve(sc);
+  EXPECT_NE(generations_csv(sa.history), generations_csv(sc.history));
+}
+
+TEST(ThreePhaseGa, ResumeFromJsonCheckpointRepeatsTheUninterruptedRun) {
+  FakeEvaluator ev;
+  ThreePhaseGa ga(small_config(), ev, quiet());
+  GaState full = ga.initial_state();
+  ga.evolve(full);
+
+  GaState part = ga.initial_state();
+  ga.step(part);  // pre-evolution
+  ga.step(part);  // generation 1
+  ASSERT_EQ(part.generation, 1);
+  const std::string text = to_json(part).dump();
+  GaState resumed = ga_state_from_json(nlohmann::json::parse(text));
+  EXPECT_EQ(resumed, part);
+  ga.evolve(resumed);
+  EXPECT_EQ(resumed, full);
+}
+
+TEST(ThreePhaseGa, BreedKeepsBoundsAndPopulationSize) {
+  GaConfig c = small_config();
+  c.population = 7;  // odd: the last child of the last pair is dropped
+  c.best_list_size = 2;
+  c.mutation_rate = 1.0;
+  c.mutation_sigma = 10.0;
+  FakeEvaluator ev;
+  ThreePhaseGa ga(c, ev, quiet());
+  GaState s = ga.initial_state();
+  ga.step(s);
+  const Population kids = ga.breed(s.population, s, 1);
+  ASSERT_EQ(kids.size(), 7u);
+  for (const auto& k : kids) {
+    EXPECT_EQ(k.born, 1);
+    for (const double g : k.genome.genes) {
+      EXPECT_GE(g, -1.0);
+      EXPECT_LE(g, 1.0);
+    }
+  }
+  EXPECT_EQ(kids.front().id + 6, kids.back().id);
+}
+
+TEST(ThreePhaseGa, EvaluatorReturningTooFewEpisodesIsAnError) {
+  class Short final : public Evaluator {
+   public:
+    std::vector<EvalResult> evaluate(std::span<const EvalRequest> requests) override {
+      return std::vector<EvalResult>(requests.size(), EvalResult{{1.0}});
+    }
+    std::string name() const override { return "short"; }
+  } ev;
+  ThreePhaseGa ga(small_config(), ev, quiet());
+  GaState s = ga.initial_state();
+  EXPECT_THROW(ga.step(s), EvaluationError);
+}
+
+}  // namespace
+}  // namespace trainer

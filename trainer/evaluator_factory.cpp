@@ -1,0 +1,69 @@
+// Evaluator settings <-> JSON, and construction of the chosen evaluator.
+#include "trainer/evaluator_factory.hpp"
+
+#include <stdexcept>
+
+#include "trainer/fake_evaluator.hpp"
+#include "trainer/policy_export.hpp"
+
+namespace trainer {
+
+nlohmann::json to_json(const EvaluatorSettings& s) {
+  const ProcessEvaluatorOptions& p = s.process;
+  return {{"kind", s.kind},
+          {"server_cmd", p.server_cmd},
+          {"player_cmd", p.player_cmd},
+          {"server_args", p.server_args},
+          {"minisim_flags", p.minisim_flags},
+          {"jobs", p.jobs},
+          {"match_timeout_s", p.match_timeout_s},
+          {"work_dir", p.work_dir.string()},
+          {"keep_logs", p.keep_logs},
+          {"taker_policy", p.taker_policy},
+          {"connect_wait", p.connect_wait == ConnectWait::kSockets ? "sockets" : "gap"},
+          {"kickoff", p.kickoff == Kickoff::kTrainer ? "trainer" : "server"},
+          {"launch_gap_ms", p.launch_gap_ms},
+          {"connect_timeout_s", p.connect_timeout_s}};
+}
+
+EvaluatorSettings evaluator_settings_from_json(const nlohmann::json& j) {
+  try {
+    EvaluatorSettings s;
+    s.kind = j.at("kind").get<std::string>();
+    if (s.kind != "process" && s.kind != "fake") throw std::invalid_argument("unknown evaluator \"" + s.kind + "\"");
+    ProcessEvaluatorOptions& p = s.process;
+    p.server_cmd = j.at("server_cmd").get<std::vector<std::string>>();
+    p.player_cmd = j.at("player_cmd").get<std::vector<std::string>>();
+    p.server_args = j.at("server_args").get<std::vector<std::string>>();
+    p.minisim_flags = j.at("minisim_flags").get<bool>();
+    p.jobs = j.at("jobs").get<int>();
+    p.match_timeout_s = j.at("match_timeout_s").get<double>();
+    p.work_dir = j.at("work_dir").get<std::string>();
+    p.keep_logs = j.at("keep_logs").get<bool>();
+    p.taker_policy = j.at("taker_policy").get<std::string>();
+    p.connect_wait = j.at("connect_wait").get<std::string>() == "gap" ? ConnectWait::kGap : ConnectWait::kSockets;
+    p.kickoff = j.at("kickoff").get<std::string>() == "server" ? Kickoff::kServer : Kickoff::kTrainer;
+    p.launch_gap_ms = j.at("launch_gap_ms").get<int>();
+    p.connect_timeout_s = j.at("connect_timeout_s").get<double>();
+    return s;
+  } catch (const nlohmann::json::exception& e) {
+    throw std::invalid_argument(std::string("malformed evaluator settings: ") + e.what());
+  }
+}
+
+std::unique_ptr<Evaluator> make_evaluator(const EvaluatorSettings& settings, const GenomeLayout& layout,
+                                          std::shared_ptr<spdlog::logger> logger) {
+  if (settings.kind == "fake") return std::make_unique<FakeEvaluator>();
+  if (settings.kind == "process") {
+    ProcessEvaluatorOptions options = settings.process;
+    options.keepers = layout.keepers;
+    options.takers = layout.takers;
+    options.write_policy = [layout](const Genome& genome, const std::filesystem::path& path) {
+      write_genome_policy(layout, genome, path);
+    };
+    return std::make_unique<ProcessEvaluator>(std::move(options), std::move(logger));
+  }
+  throw std::invalid_argument("--evaluator " + settings.kind + " is not known (allowed: process, fake)");
+}
+
+}  // namespace trainer

@@ -1,0 +1,32 @@
+// EvaluatorSettings: which evaluator a run uses and its options, as stored in checkpoints; builds the evaluator.
+#pragma once
+
+#include <memory>
+#include <string>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+#include <spdlog/logger.h>
+
+#include "trainer/evaluator.hpp"
+#include "trainer/genome.hpp"
+#include "trainer/process_evaluator.hpp"
+
+namespace trainer {
+
+/// The evaluator of a run (--evaluator and its flags).
+struct EvaluatorSettings {
+  std::string kind = "process";      ///< "process" (matches as processes) or "fake" (function of the genes)
+  ProcessEvaluatorOptions process;   ///< used when kind == "process" (write_policy is filled by make_evaluator)
+};
+
+/// JSON of the settings (without the write_policy callback).
+nlohmann::json to_json(const EvaluatorSettings& settings);
+/// Settings from JSON; throws std::invalid_argument on unknown kinds or malformed fields.
+EvaluatorSettings evaluator_settings_from_json(const nlohmann::json& j);
+
+/// Builds the evaluator; the process evaluator writes policies with `layout`. Throws std::invalid_argument.
+std::unique_ptr<Evaluator> make_evaluator(const EvaluatorSettings& settings, const GenomeLayout& layout,
+                                          std::shared_ptr<spdlog::logger> logger);
+
+}  // namespace trainer

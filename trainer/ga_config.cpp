@@ -1,0 +1,91 @@
+// GaConfig validation (flag, value, allowed range in every message) and its JSON form.
+#include "trainer/ga_config.hpp"
+
+#include <cmath>
+#include <sstream>
+#include <stdexcept>
+#include <string>
+
+namespace trainer {
+namespace {
+
+template <typename T>
+void require(bool ok, const char* flag, T value, const char* range) {
+  if (ok) return;
+  std::ostringstream msg;
+  msg << "--" << flag << " " << value << " is out of range (allowed: " << range << ")";
+  throw std::invalid_argument(msg.str());
+}
+
+}  // namespace
+
+void GaConfig::validate() const {
+  require(population >= 2 && population <= 100000, "population", population, "2..100000");
+  require(mutation_rate >= 0.0 && mutation_rate <= 1.0, "mutation-rate", mutation_rate, "0..1");
+  require(std::isfinite(mutation_sigma) && mutation_sigma > 0.0, "mutation-sigma", mutation_sigma, "> 0");
+  require(crossover_rate >= 0.0 && crossover_rate <= 1.0, "crossover-rate", crossover_rate, "0..1");
+  require(episodes_best >= 1 && episodes_best <= 1000000, "nb", episodes_best, "1..1000000");
+  require(episodes_generation >= 1 && episodes_generation <= 1000000, "nd", episodes_generation, "1..1000000");
+  require(episodes_final >= 1 && episodes_final <= 1000000, "na", episodes_final, "1..1000000");
+  require(max_generations >= 0 && max_generations <= 1000000, "generations", max_generations, "0..1000000");
+  require(convergence_limit >= 1, "convergence", convergence_limit, ">= 1");
+  require(best_list_size >= 1 && best_list_size <= population, "best-list", best_list_size, "1..population");
+  require(std::isfinite(bounds.lo), "gene-min", bounds.lo, "a finite number");
+  require(std::isfinite(bounds.hi) && bounds.hi > bounds.lo, "gene-max", bounds.hi, "a finite number > --gene-min");
+  require(layout.keepers >= 2 && layout.keepers <= 11, "keepers", layout.keepers, "2..11");
+  require(layout.takers >= 1 && layout.takers <= 11, "takers", layout.takers, "1..11");
+  for (const int h : layout.hidden_sizes) require(h >= 1 && h <= 4096, "hidden", h, "1..4096 per layer");
+}
+
+nlohmann::json to_json(const GaConfig& c) {
+  return nlohmann::json{{"seed", c.seed},
+                        {"population", c.population},
+                        {"mutation-rate", c.mutation_rate},
+                        {"mutation-sigma", c.mutation_sigma},
+                        {"crossover-rate", c.crossover_rate},
+                        {"nb", c.episodes_best},
+                        {"nd", c.episodes_generation},
+                        {"na", c.episodes_final},
+                        {"generations", c.max_generations},
+                        {"convergence", c.convergence_limit},
+                        {"best-list", c.best_list_size},
+                        {"roulette-window", c.roulette_window},
+                        {"gene-min", c.bounds.lo},
+                        {"gene-max", c.bounds.hi},
+                        {"keepers", c.layout.keepers},
+                        {"takers", c.layout.takers},
+                        {"hidden", c.layout.hidden_sizes},
+                        {"biases", c.layout.biases}};
+}
+
+GaConfig ga_config_from_json(const nlohmann::json& j, GaConfig c) {
+  if (!j.is_object()) throw std::invalid_argument("GA configuration must be a JSON object");
+  try {
+    for (const auto& [key, value] : j.items()) {
+      if (key == "seed") c.seed = value.get<std::uint64_t>();
+      else if (key == "population") c.population = value.get<int>();
+      else if (key == "mutation-rate") c.mutation_rate = value.get<double>();
+      else if (key == "mutation-sigma") c.mutation_sigma = value.get<double>();
+      else if (key == "crossover-rate") c.crossover_rate = value.get<double>();
+      else if (key == "nb") c.episodes_best = value.get<int>();
+      else if (key == "nd") c.episodes_generation = value.get<int>();
+      else if (key == "na") c.episodes_final = value.get<int>();
+      else if (key == "generations") c.max_generations = value.get<int>();
+      else if (key == "convergence") c.convergence_limit = value.get<int>();
+      else if (key == "best-list") c.best_list_size = value.get<int>();
+      else if (key == "roulette-window") c.roulette_window = value.get<bool>();
+      else if (key == "gene-min") c.bounds.lo = value.get<double>();
+      else if (key == "gene-max") c.bounds.hi = value.get<double>();
+      else if (key == "keepers") c.layout.keepers = value.get<int>();
+      else if (key == "takers") c.layout.takers = value.get<int>();
+      else if (key == "hidden") c.layout.hidden_sizes = value.get<std::vector<int>>();
+      else if (key == "biases") c.layout.biases = value.get<bool>();
+      else throw std::invalid_argument("unknown GA parameter \"" + key + "\"");
+    }
+  } catch (const nlohmann::json::exception& e) {
+    throw std::invalid_argument(std::string("GA configuration: ") + e.what());
+  }
+  return c;
+}
+
+}  // namespace trainer

@@ -1,0 +1,41 @@
+// GaConfig: every parameter of the three-phase GA (thesis defaults), validation with clear messages, JSON form.
+#pragma once
+
+#include <cstdint>
+
+#include <nlohmann/json.hpp>
+
+#include "trainer/genome.hpp"
+
+namespace trainer {
+
+/// Parameters of Eker and Akin's three-phase GA; defaults from the thesis's keepaway table.
+struct GaConfig {
+  std::uint64_t seed = 1;          ///< master seed of every GA random stream
+  int population = 50;             ///< chromosomes per generation (--population)
+  double mutation_rate = 0.1;      ///< per-gene mutation probability (--mutation-rate)
+  double mutation_sigma = 0.2;     ///< standard deviation of the Gaussian perturbation, gene units (--mutation-sigma)
+  double crossover_rate = 0.5;     ///< probability a parent pair is crossed (--crossover-rate)
+  int episodes_best = 50;          ///< N_B: episodes for pre-evolution and best-list re-evaluation (--nb)
+  int episodes_generation = 10;    ///< N_D: episodes per chromosome per generation (--nd)
+  int episodes_final = 100;        ///< N_A: episodes per best-list chromosome in post-evolution (--na)
+  int max_generations = 200;       ///< evolution stops after this many generations (--generations)
+  int convergence_limit = 50;      ///< ... or when the best fitness has not improved for this many (--convergence)
+  int best_list_size = 10;         ///< k (--best-list)
+  /// Roulette weights: true = fitness minus the generation's minimum ("windowing": real selection pressure when
+  /// all durations are similar, e.g. 10..15 s); false = raw fitness as in the thesis (--no-roulette-window)
+  bool roulette_window = true;
+  GeneBounds bounds{};             ///< every gene's interval (--gene-min, --gene-max)
+  GenomeLayout layout{};           ///< network shape (--keepers, --takers, --hidden, --biases)
+  bool operator==(const GaConfig&) const = default;
+
+  /// Throws std::invalid_argument naming the flag, the value and the allowed range for the first bad field.
+  void validate() const;
+};
+
+/// JSON object of every field (flag names as keys).
+nlohmann::json to_json(const GaConfig& config);
+/// Reads the fields present in `j` over `base`; throws std::invalid_argument on unknown keys or wrong types.
+GaConfig ga_config_from_json(const nlohmann::json& j, GaConfig base = {});
+
+}  // namespace trainer

@@ -1,0 +1,50 @@
+// Genome (real genes with bounds) and the layout that maps genes onto every keeper's network weights.
+//
+// Chromosome layout: for keeper uniform 1..n in order, for each dense layer in order (inputs -> hidden... ->
+// outputs), the weight matrix row-major (row r = weights into output unit r, `inputs` numbers per row), followed by
+// the layer's biases when biases are evolved. 3v2 with no hidden layer and no biases: 3 x (3 x 13) = 117 genes.
+#pragma once
+
+#include <cstddef>
+#include <random>
+#include <vector>
+
+namespace trainer {
+
+/// Closed interval every gene lives in.
+struct GeneBounds {
+  double lo = -1.0;  ///< lower bound (weight units)
+  double hi = 1.0;   ///< upper bound
+  bool operator==(const GeneBounds&) const = default;
+};
+
+/// A chromosome: real-valued genes.
+struct Genome {
+  std::vector<double> genes;
+  bool operator==(const Genome&) const = default;
+};
+
+/// Shape of the keepers' networks that a chromosome encodes.
+struct GenomeLayout {
+  int keepers = 3;                ///< n
+  int takers = 2;                 ///< t
+  std::vector<int> hidden_sizes;  ///< hidden layer widths (empty: a single linear layer)
+  bool biases = false;            ///< biases are genes too (otherwise fixed at 0)
+  bool operator==(const GenomeLayout&) const = default;
+
+  /// Network inputs: 4n + 2t - 3.
+  int inputs() const { return 4 * keepers + 2 * takers - 3; }
+  /// Network outputs: n (hold, pass to K2..Kn).
+  int outputs() const { return keepers; }
+  /// Layer sizes: inputs, hidden..., outputs.
+  std::vector<int> layer_sizes() const;
+  /// Genes of one keeper's network.
+  std::size_t genes_per_keeper() const;
+  /// Genes of the whole chromosome.
+  std::size_t gene_count() const { return genes_per_keeper() * static_cast<std::size_t>(keepers); }
+};
+
+/// A genome of `count` genes drawn uniformly within bounds.
+Genome random_genome(std::size_t count, const GeneBounds& bounds, std::mt19937_64& rng);
+
+}  // namespace trainer

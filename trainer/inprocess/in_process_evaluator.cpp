@@ -1,0 +1,81 @@
+// InProcessEvaluator: genome -> policy file in memory -> one in-process match per request, on a pool of threads.
+#include "trainer/inprocess/in_process_evaluator.hpp"
+
+#include <algorithm>
+#include <atomic>
+#include <stdexcept>
+#include <thread>
+
+#include "keepaway_agent/policy.hpp"
+#include "trainer/inprocess/in_process_match.hpp"
+#include "trainer/policy_export.hpp"
+
+namespace trainer::inprocess {
+
+InProcessEvaluator::InProcessEvaluator(InProcessEvaluatorOptions options, std::shared_ptr<spdlog::logger> logger)
+    : options_(std::move(options)), log_(std::move(logger)) {
+  if (options_.jobs < 1 || options_.jobs > 256) {
+    throw std::invalid_argument("--jobs " + std::to_string(options_.jobs) + " is out of range (allowed: 1..256)");
+  }
+  if (!(options_.cycle_s > 0.0)) throw std::invalid_argument("cycle_s must be > 0");
+  MatchSetup probe;
+  probe.keepers = options_.layout.keepers;
+  probe.takers = options_.layout.takers;
+  probe.server_args = options_.server_args;
+  (void)build_match_params(probe);  // bad tokens fail now, not in a worker
+}
+
+EvalResult InProcessEvaluator::evaluate_one(const EvalRequest& request) const {
+  if (request.genome == nullptr || request.episodes < 1) throw EvaluationError("bad evaluation request " + request.label);
+  try {
+    const auto file = std::make_shared<const keepaway::PolicyFile>(genome_to_policy(options_.layout, *request.genome));
+    MatchOptions mo;
+    mo.setup.keepers = options_.layout.keepers;
+    mo.setup.takers = options_.layout.takers;
+    mo.setup.seed = request.seed;
+    mo.setup.server_args = options_.server_args;
+    mo.keeper_policy = [file, label = request.label](int unum) {
+      return std::unique_ptr<keepaway::Policy>(std::make_unique<keepaway::NeuralPolicy>(*file, unum, "nn:" + label));
+    };
+    InProcessMatch match(std::move(mo));
+    const auto& episodes = match.run(request.episodes);
+    EvalResult r;
+    r.durations_s.reserve(static_cast<std::size_t>(request.episodes));
+    for (int e = 0; e < request.episodes; ++e) r.durations_s.push_back(episodes[static_cast<std::size_t>(e)].duration * options_.cycle_s);
+    return r;
+  } catch (const EvaluationError&) {
+    throw;
+  } catch (const std::exception& e) {
+    throw EvaluationError("in-process match " + request.label + " (seed " + std::to_string(request.seed) + "): " + e.what());
+  }
+}
+
+std::vector<EvalResult> InProcessEvaluator::evaluate(std::span<const EvalRequest> requests) {
+  std::vector<EvalResult> results(requests.size());
+  std::vector<std::string> errors(requests.size());
+  std::atomic<std::size_t> next{0};
+  std::atomic<bool> abort{false};
+  const auto worker = [&] {
+    while (!abort.load()) {
+      const std::size_t i = next.fetch_add(1);
+      if (i >= requests.size()) return;
+      try {
+        results[i] = evaluate_one(requests[i]);
+      } catch (const std::exception& e) {
+        errors[i] = e.what();
+        abort.store(true);
+      }
+    }
+  };
+  const auto threads = std::min<std::size_t>(static_cast<std::size_t>(options_.jobs), requests.size());
+  std::vector<std::thread> pool;
+  for (std::size_t t = 1; t < threads; ++t) pool.emplace_back(worker);
+  worker();
+  for (auto& t : pool) t.join();
+  for (const std::string& e : errors)
+    if (!e.empty()) throw EvaluationError(e);
+  if (log_) log_->debug("in-process evaluator: {} matches on {} threads", requests.size(), std::max<std::size_t>(threads, 1));
+  return results;
+}
+
+}  // namespace trainer::inprocess

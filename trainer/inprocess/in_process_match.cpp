@@ -1,0 +1,186 @@
+// InProcessMatch: per-client reply queues, connection in player order, and the poll / deliver lockstep loop.
+#include "trainer/inprocess/in_process_match.hpp"
+
+#include <spdlog/sinks/null_sink.h>
+
+#include <fstream>
+#include <stdexcept>
+
+namespace trainer::inprocess {
+namespace {
+
+using minisim::server::ClientId;
+using minisim::server::ClientKind;
+
+constexpr ClientId kTrainerClient = 1000;  ///< the driver's own trainer session (sends (start))
+
+std::shared_ptr<spdlog::logger> silent_logger() {
+  auto l = std::make_shared<spdlog::logger>("inprocess", std::make_shared<spdlog::sinks::null_sink_mt>());
+  l->set_level(spdlog::level::off);
+  return l;
+}
+
+}  // namespace
+
+/// Replies queued per client (player clients are 1..n+m), kept in send order; buffers are reused.
+class InProcessMatch::QueueOutbox final : public minisim::server::Outbox {
+ public:
+  explicit QueueOutbox(std::size_t players) : queues_(players) {}
+  void send(ClientId client, std::string_view text) override {
+    if (client == 0 || client > queues_.size()) return;  // the trainer's replies are not needed
+    Queue& q = queues_[client - 1];
+    if (q.size == q.items.size()) q.items.emplace_back();
+    q.items[q.size++].assign(text);
+    ++pending_;
+  }
+  void drop(ClientId) override {}
+  /// Any datagram waiting?
+  bool pending() const { return pending_ > 0; }
+  /// Moves client `index`'s datagrams into `out` (swapped, so both keep their buffers); returns their count.
+  std::size_t take(std::size_t index, std::vector<std::string>& out) {
+    Queue& q = queues_[index];
+    const std::size_t n = q.size;
+    out.swap(q.items);
+    q.size = 0;
+    pending_ -= n;
+    return n;
+  }
+
+ private:
+  struct Queue {
+    std::vector<std::string> items;
+    std::size_t size = 0;
+  };
+  std::vector<Queue> queues_;
+  std::size_t pending_ = 0;
+};
+
+InProcessMatch::InProcessMatch(MatchOptions options)
+    : options_(std::move(options)), params_(build_match_params(options_.setup)) {
+  const MatchSetup& s = options_.setup;
+  auto log = options_.logger ? options_.logger : silent_logger();
+  const int players = s.keepers + s.takers;
+  outbox_ = std::make_unique<QueueOutbox>(static_cast<std::size_t>(players));
+  minisim::server::ServerOptions so;
+  so.max_episodes = 0;  // run() decides when to stop
+  server_ = std::make_unique<minisim::server::Server>(params_, match_stream_seed(s.seed, "server"), so, *outbox_, log);
+  kwy_log_ = std::make_shared<minisim::EpisodeLog>(kwy_stream_);
+  server_->set_episode_log(kwy_log_);
+  if (!options_.kwy_path.empty()) {
+    kwy_file_ = std::make_unique<std::ofstream>(options_.kwy_path, std::ios::trunc);
+    if (!*kwy_file_) throw std::invalid_argument("cannot open the keepaway log " + options_.kwy_path);
+  }
+  const KeeperPolicyFactory factory =
+      options_.keeper_policy ? options_.keeper_policy : KeeperPolicyFactory([k = s.keepers, t = s.takers](int) {
+        return std::unique_ptr<keepaway::Policy>(std::make_unique<keepaway::HandCodedPolicy>(k, t));
+      });
+  for (int i = 0; i < players; ++i) {
+    keepaway::AgentConfig c;
+    c.role = i < s.keepers ? keepaway::Role::kKeeper : keepaway::Role::kTaker;
+    c.keepers = s.keepers;
+    c.takers = s.takers;
+    c.team = i < s.keepers ? "keepers" : "takers";
+    c.version = s.protocol_version;
+    std::unique_ptr<keepaway::Policy> placeholder;
+    if (c.role == keepaway::Role::kKeeper) placeholder = std::make_unique<keepaway::HoldPolicy>();
+    std::mt19937_64 rng(match_stream_seed(s.seed, agent_stream_name(s, i)));
+    auto agent = std::make_unique<keepaway::KeepawayAgent>(c, std::move(placeholder), rng, log);
+    if (c.role == keepaway::Role::kKeeper) agent->set_policy_factory(factory);
+    agents_.push_back(std::move(agent));
+  }
+}
+
+InProcessMatch::~InProcessMatch() = default;
+
+void InProcessMatch::pump() {
+  std::vector<std::string> in;
+  while (outbox_->pending()) {
+    for (std::size_t i = 0; i < agents_.size(); ++i) {
+      const std::size_t n = outbox_->take(i, in);
+      const auto client = static_cast<ClientId>(i + 1);
+      for (std::size_t k = 0; k < n; ++k) {
+        replies_.clear();
+        agents_[i]->on_datagram(in[k], replies_);
+        for (const auto& r : replies_) server_->receive(ClientKind::kPlayer, client, r, now_ms_);
+      }
+    }
+  }
+}
+
+void InProcessMatch::connect_all() {
+  started_ = true;
+  // Players in order (keepers first: the first team joins the left side), each handshake completed before the next.
+  for (std::size_t i = 0; i < agents_.size(); ++i) {
+    server_->receive(ClientKind::kPlayer, static_cast<ClientId>(i + 1), agents_[i]->init_command(), now_ms_);
+    pump();
+    if (!agents_[i]->initialised()) throw std::runtime_error("in-process match: player " + std::to_string(i + 1) + " was refused");
+    for (int c = 0; c < options_.join_cycles; ++c) {
+      server_->poll(now_ms_);
+      pump();
+      ++now_ms_;
+    }
+  }
+  // keepaway_start -1: the trainer starts play once everybody is connected, as the process evaluator's server is.
+  if (params_.server.keepaway_start < 0) {
+    server_->receive(ClientKind::kTrainer, kTrainerClient, "(init (version " + std::to_string(options_.setup.protocol_version) + "))", now_ms_);
+    server_->receive(ClientKind::kTrainer, kTrainerClient, "(start)", now_ms_);
+    pump();
+  }
+}
+
+void InProcessMatch::collect_episodes() {
+  const int ended = server_->simulation().episodes_ended();
+  if (ended == episodes_seen_ && kwy_stream_.tellp() == 0) return;
+  std::string fresh = kwy_stream_.str();
+  kwy_stream_.str(std::string());
+  kwy_stream_.clear();
+  if (fresh.empty()) return;
+  kwy_text_ += fresh;
+  if (kwy_file_) *kwy_file_ << fresh << std::flush;  // the same bytes the server's .kwy file would get
+  for (auto& e : parse_kwy_text(fresh)) episodes_.push_back(e);
+  episodes_seen_ = ended;
+}
+
+bool InProcessMatch::advance() {
+  if (!started_) connect_all();
+  const std::int64_t next = server_->poll(now_ms_);
+  pump();
+  collect_episodes();
+  // Synchronous cycles follow each other at once (a nominal 1 ms apart); a wait the server asks for is skipped.
+  now_ms_ = next > now_ms_ ? next : now_ms_ + 1;
+  return !server_->finished();
+}
+
+const std::vector<EpisodeRecord>& InProcessMatch::run(int episodes) {
+  const long cap = options_.max_cycles > 0 ? options_.max_cycles : 20000L + 5000L * episodes;
+  const std::int64_t first = cycles();
+  while (static_cast<int>(episodes_.size()) < episodes) {
+    if (cycles() - first > cap) {
+      throw std::runtime_error("in-process match (seed " + std::to_string(options_.setup.seed) + "): " +
+                               std::to_string(episodes_.size()) + " of " + std::to_string(episodes) +
+                               " episodes after " + std::to_string(cap) + " cycles");
+    }
+    advance();
+  }
+  return episodes_;
+}
+
+std::vector<EpisodeRecord> parse_kwy_text(const std::string& text) {
+  std::vector<EpisodeRecord> out;
+  std::istringstream in(text);
+  std::string line;
+  while (std::getline(in, line)) {
+    if (line.empty() || line[0] == '#') continue;
+    std::istringstream f(line);
+    EpisodeRecord r;
+    std::string reason;
+    if (!(f >> r.episode >> r.start >> r.end >> r.duration >> reason) || reason.size() != 1) {
+      throw std::invalid_argument("malformed .kwy line: " + line);
+    }
+    r.reason = reason[0];
+    out.push_back(r);
+  }
+  return out;
+}
+
+}  // namespace trainer::inprocess

@@ -1,0 +1,193 @@
+// KeepawayEnv: the learner's policy hands each decision to the caller; the match runs on a helper thread in turns.
+#include "trainer/inprocess/keepaway_env.hpp"
+
+#include <condition_variable>
+#include <mutex>
+#include <span>
+#include <stdexcept>
+#include <thread>
+
+#include "keepaway_agent/policy.hpp"
+
+namespace trainer::inprocess {
+
+/// Strict turn-taking: exactly one of the caller and the match thread runs at any time.
+struct KeepawayEnv::Shared {
+  enum class Event { kNone, kDecision, kEpisodeEnd, kTruncated, kFailed };
+
+  std::mutex m;
+  std::condition_variable cv;
+  bool caller_turn = false;
+  bool abort = false;
+  Event event = Event::kNone;
+  std::vector<double> features;  ///< of the last decision
+  int cycle = -1;                ///< cycle of the event
+  int action = 0;                ///< the caller's answer to a decision
+  std::string error;
+  bool pending = false;          ///< caller side: a decision waits for step()
+  int last_cycle = -1;           ///< caller side: cycle of the previous decision
+  std::thread thread;
+
+  // Match thread only.
+  const InProcessMatch* match = nullptr;
+  int known_episodes = 0;
+  int truncated_episode = 0;
+
+  /// Match thread: publish an event and wait for the caller; false when the caller aborted the match.
+  bool hand_over(Event e, int at_cycle) {
+    std::unique_lock lock(m);
+    event = e;
+    cycle = at_cycle;
+    caller_turn = true;
+    cv.notify_all();
+    cv.wait(lock, [&] { return !caller_turn; });
+    return !abort;
+  }
+  /// Caller: wait for the match thread's first event.
+  Event wait_event() {
+    std::unique_lock lock(m);
+    cv.wait(lock, [&] { return caller_turn; });
+    return event;
+  }
+  /// Caller: let the match thread run until its next event.
+  Event resume() {
+    std::unique_lock lock(m);
+    caller_turn = false;
+    cv.notify_all();
+    cv.wait(lock, [&] { return caller_turn; });
+    return event;
+  }
+  /// Match thread: report an episode end not reported yet; false when aborted.
+  bool report_episode_end() {
+    const auto& sim = match->server().simulation();
+    if (sim.episodes_ended() <= known_episodes) return true;
+    known_episodes = sim.episodes_ended();
+    return hand_over(Event::kEpisodeEnd, sim.state().keepaway.episode_start);
+  }
+};
+
+namespace {
+
+using Shared = KeepawayEnv::Shared;
+
+/// The learner's policy: each choice comes from the caller of KeepawayEnv::step.
+class ExternalPolicy final : public keepaway::Policy {
+ public:
+  explicit ExternalPolicy(std::shared_ptr<Shared> shared) : shared_(std::move(shared)) {}
+  int choose(std::span<const double> features, std::mt19937_64&) override {
+    Shared& s = *shared_;
+    if (s.abort || !s.report_episode_end()) return 0;
+    s.features.assign(features.begin(), features.end());
+    if (!s.hand_over(Shared::Event::kDecision, s.match->server().simulation().state().time)) return 0;
+    return s.action;
+  }
+  std::string name() const override { return "external"; }
+
+ private:
+  std::shared_ptr<Shared> shared_;
+};
+
+void run_match(std::shared_ptr<Shared> shared, MatchOptions options, long cap) {
+  Shared& s = *shared;
+  try {
+    InProcessMatch match(std::move(options));
+    s.match = &match;
+    long cycles_without_decision = 0;
+    int last_decision = -1;
+    while (!s.abort) {
+      match.advance();
+      if (!s.report_episode_end()) break;
+      const auto& st = match.server().simulation().state();
+      if (st.keepaway.counted && st.time - st.keepaway.episode_start >= cap && s.truncated_episode != st.keepaway.episode) {
+        s.truncated_episode = st.keepaway.episode;
+        if (!s.hand_over(Shared::Event::kTruncated, st.time)) break;
+      }
+      if (s.cycle != last_decision) {
+        last_decision = s.cycle;
+        cycles_without_decision = 0;
+      } else if (++cycles_without_decision > 20 * cap) {
+        throw std::runtime_error("the learning keeper made no decision in " + std::to_string(20 * cap) + " cycles");
+      }
+    }
+  } catch (const std::exception& e) {
+    std::unique_lock lock(s.m);
+    s.error = e.what();
+    s.event = Shared::Event::kFailed;
+    s.caller_turn = true;
+    s.cv.notify_all();
+    return;
+  }
+  s.match = nullptr;
+}
+
+}  // namespace
+
+KeepawayEnv::KeepawayEnv(EnvOptions options) : options_(std::move(options)) {
+  if (options_.learner_unum < 1 || options_.learner_unum > options_.setup.keepers) {
+    throw std::invalid_argument("learner_unum must be in 1..keepers");
+  }
+  if (options_.max_episode_cycles < 1) throw std::invalid_argument("max_episode_cycles must be >= 1");
+  (void)build_match_params(options_.setup);
+}
+
+KeepawayEnv::~KeepawayEnv() { stop_match(); }
+
+void KeepawayEnv::stop_match() {
+  if (!shared_) return;
+  {
+    std::unique_lock lock(shared_->m);
+    shared_->abort = true;
+    shared_->caller_turn = false;
+    shared_->cv.notify_all();
+  }
+  if (shared_->thread.joinable()) shared_->thread.join();
+  shared_.reset();
+}
+
+int KeepawayEnv::decision_cycle() const { return shared_ && shared_->pending ? shared_->last_cycle : -1; }
+
+std::vector<double> KeepawayEnv::reset(std::uint64_t seed) {
+  stop_match();
+  shared_ = std::make_shared<Shared>();
+  MatchOptions mo;
+  mo.setup = options_.setup;
+  mo.setup.seed = seed;
+  const KeeperPolicyFactory others = options_.other_keepers;
+  const int learner = options_.learner_unum, k = options_.setup.keepers, t = options_.setup.takers;
+  std::weak_ptr<Shared> weak = shared_;
+  mo.keeper_policy = [weak, others, learner, k, t](int unum) -> std::unique_ptr<keepaway::Policy> {
+    if (unum == learner) return std::make_unique<ExternalPolicy>(weak.lock());
+    if (others) return others(unum);
+    return std::make_unique<keepaway::HandCodedPolicy>(k, t);
+  };
+  shared_->thread = std::thread(run_match, shared_, std::move(mo), options_.max_episode_cycles);
+  for (Shared::Event e = shared_->wait_event();; e = shared_->resume()) {
+    if (e == Shared::Event::kFailed) throw std::runtime_error("keepaway env (seed " + std::to_string(seed) + "): " + shared_->error);
+    if (e == Shared::Event::kDecision) break;
+  }
+  shared_->pending = true;
+  shared_->last_cycle = shared_->cycle;
+  return shared_->features;
+}
+
+StepResult KeepawayEnv::step(int action) {
+  if (!shared_ || !shared_->pending) throw std::logic_error("KeepawayEnv::step without a pending decision: call reset()");
+  if (action < 0 || action >= action_count()) {
+    throw std::out_of_range("action " + std::to_string(action) + " is out of range (allowed: 0.." +
+                            std::to_string(action_count() - 1) + ")");
+  }
+  Shared& s = *shared_;
+  s.action = action;
+  const Shared::Event e = s.resume();
+  if (e == Shared::Event::kFailed) throw std::runtime_error("keepaway env: " + s.error);
+  StepResult r;
+  r.reward = (s.cycle - s.last_cycle) * options_.cycle_s;
+  r.observation = s.features;
+  r.terminated = e == Shared::Event::kEpisodeEnd;
+  r.truncated = e == Shared::Event::kTruncated;
+  s.pending = e == Shared::Event::kDecision;
+  s.last_cycle = s.cycle;
+  return r;
+}
+
+}  // namespace trainer::inprocess

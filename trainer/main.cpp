@@ -1,0 +1,188 @@
+// trainer: evolves keeper network policies with the three-phase GA (issue 5); flags, config file, resume.
+#include <unistd.h>
+
+#include <filesystem>
+#include <iostream>
+#include <sstream>
+#include <thread>
+
+#include <CLI/CLI.hpp>
+#include <spdlog/sinks/basic_file_sink.h>
+#include <spdlog/sinks/stdout_color_sinks.h>
+#include <spdlog/spdlog.h>
+
+#include "trainer/run_files.hpp"
+#include "trainer/training_run.hpp"
+
+namespace {
+
+namespace fs = std::filesystem;
+
+fs::path self_dir() {
+  std::error_code ec;
+  const fs::path exe = fs::read_symlink("/proc/self/exe", ec);
+  return ec ? fs::path() : exe.parent_path();
+}
+
+std::vector<std::string> split_words(const std::string& s) {
+  std::istringstream in(s);
+  std::vector<std::string> words;
+  for (std::string w; in >> w;) words.push_back(w);
+  return words;
+}
+
+/// The default program `name`: next to this executable if present there, else searched in PATH.
+std::string sibling_program(const std::string& name) {
+  const fs::path p = self_dir() / name;
+  return fs::exists(p) ? p.string() : name;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  trainer::GaConfig ga;
+  trainer::EvaluatorSettings ev;
+  std::string out_dir;
+  std::string resume_dir;
+  std::string server_cmd;
+  std::string player_cmd;
+  std::string connect_wait = "sockets";
+  std::string kickoff = "trainer";
+  std::string log_level = "info";
+  std::string work_dir;
+  std::string plot_script = TRAINER_DEFAULT_PLOT_SCRIPT;
+  bool rcssserver = false;
+  int stop_after = -1;
+  int jobs = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+
+  CLI::App app{"trainer: evolves keepaway keeper policies (neural networks) with Eker and Akin's three-phase genetic "
+               "algorithm, fitness = mean episode duration in seconds from matches on minisim or rcssserver."};
+  app.set_config("--config", "", "read options from a TOML/INI file (keys = long option names)");
+  app.allow_config_extras(false);  // a misspelt key in the file is an error, not ignored
+  auto* out_opt = app.add_option("--out", out_dir, "run directory of a new run (checkpoint, generations.csv, policy)");
+  auto* resume_opt = app.add_option("--resume", resume_dir, "continue the run in this directory (only --jobs, "
+                                                            "--log-level and --stop-after-generation apply)");
+  out_opt->excludes(resume_opt);
+  app.add_option("--seed", ga.seed, "master seed of every random stream")->capture_default_str();
+  app.add_option("--jobs", jobs, "matches in parallel (default: number of cores)")->capture_default_str();
+  app.add_option("--population", ga.population, "chromosomes per generation")->capture_default_str();
+  app.add_option("--mutation-rate", ga.mutation_rate, "per-gene mutation probability")->capture_default_str();
+  app.add_option("--mutation-sigma", ga.mutation_sigma, "std. dev. of the Gaussian mutation (gene units)")
+      ->capture_default_str();
+  app.add_option("--crossover-rate", ga.crossover_rate, "probability a parent pair is crossed")->capture_default_str();
+  app.add_option("--nb", ga.episodes_best, "N_B: episodes for pre-evolution and best-list re-evaluation")
+      ->capture_default_str();
+  app.add_option("--nd", ga.episodes_generation, "N_D: episodes per chromosome per generation")->capture_default_str();
+  app.add_option("--na", ga.episodes_final, "N_A: episodes per best-list chromosome in post-evolution")
+      ->capture_default_str();
+  app.add_option("--generations", ga.max_generations, "maximum number of generations")->capture_default_str();
+  app.add_option("--convergence", ga.convergence_limit, "stop when the best fitness has not improved for this many "
+                                                        "generations")->capture_default_str();
+  app.add_option("--best-list", ga.best_list_size, "k, size of the best list")->capture_default_str();
+  app.add_flag("--roulette-window,!--no-roulette-window", ga.roulette_window,
+               "roulette weights = fitness minus the generation's minimum (default); --no-roulette-window: raw "
+               "fitness as in the thesis");
+  app.add_option("--gene-min", ga.bounds.lo, "lower bound of every gene")->capture_default_str();
+  app.add_option("--gene-max", ga.bounds.hi, "upper bound of every gene")->capture_default_str();
+  app.add_option("--keepers", ga.layout.keepers, "keepers (n)")->capture_default_str();
+  app.add_option("--takers", ga.layout.takers, "takers (t)")->capture_default_str();
+  app.add_option("--hidden", ga.layout.hidden_sizes, "hidden layer widths (none: a linear network)");
+  app.add_flag("--biases", ga.layout.biases, "evolve biases too (default: weights only, 117 genes for 3v2)");
+  app.add_option("--evaluator", ev.kind, "process (matches as processes) or fake (a function of the genes, for tests)")
+      ->capture_default_str();
+  app.add_option("--server-cmd", server_cmd, "server program and leading arguments (default: minisim beside trainer)");
+  app.add_option("--player-cmd", player_cmd, "player program and leading arguments (default: keepaway_player)");
+  app.add_option("--server-arg", ev.process.server_args, "extra server token, e.g. server::min_dash_power=-100 "
+                                                         "(repeatable; overrides the classic set-up)");
+  app.add_flag("--rcssserver", rcssserver, "the server is a real rcssserver: do not pass --max-episodes/--seed");
+  app.add_option("--match-timeout", ev.process.match_timeout_s, "seconds per match attempt (0: 60 + 10 per episode)")
+      ->capture_default_str();
+  app.add_option("--work-dir", work_dir, "directory of match logs (default: RUN/matches)");
+  app.add_flag("--keep-logs", ev.process.keep_logs, "keep the logs of successful matches too");
+  app.add_option("--taker-policy", ev.process.taker_policy, "takers' --policy")->capture_default_str();
+  app.add_option("--connect-wait", connect_wait, "sockets (wait for each connection) or gap (fixed pauses)")
+      ->capture_default_str();
+  app.add_option("--kickoff", kickoff, "trainer (connect as offline coach and send (start) once all players joined) "
+                                      "or server (it starts by itself, e.g. --server-arg server::keepaway_start=1)")
+      ->capture_default_str();
+  app.add_option("--launch-gap-ms", ev.process.launch_gap_ms, "pause between player launches, ms")
+      ->capture_default_str();
+  app.add_option("--plot-script", plot_script, "learning-curve script (empty: none)")->capture_default_str();
+  app.add_option("--stop-after-generation", stop_after, "exit after checkpointing this generation (then --resume)");
+  app.add_option("--log-level", log_level, "trace, debug, info, warn, error")->capture_default_str();
+
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    return app.exit(e) == 0 ? 0 : 2;
+  }
+
+  auto console = std::make_shared<spdlog::sinks::stderr_color_sink_mt>();
+  auto log = std::make_shared<spdlog::logger>("trainer", console);
+  log->set_level(spdlog::level::from_str(log_level));
+  try {
+    if (out_dir.empty() == resume_dir.empty()) throw CLI::ValidationError("give exactly one of --out DIR, --resume DIR");
+    if (connect_wait != "sockets" && connect_wait != "gap") {
+      throw CLI::ValidationError("--connect-wait " + connect_wait + " is not known (allowed: sockets, gap)");
+    }
+    if (kickoff != "trainer" && kickoff != "server") {
+      throw CLI::ValidationError("--kickoff " + kickoff + " is not known (allowed: trainer, server)");
+    }
+    if (jobs < 1 || jobs > 256) throw CLI::ValidationError("--jobs " + std::to_string(jobs) + " is out of range (1..256)");
+    if (stop_after < -1) throw CLI::ValidationError("--stop-after-generation must be >= 0");
+    if (ev.kind != "process" && ev.kind != "fake") {
+      throw CLI::ValidationError("--evaluator " + ev.kind + " is not known (allowed: process, fake)");
+    }
+    std::string command;
+    for (int i = 0; i < argc; ++i) command += (i ? " " : "") + std::string(argv[i]);
+
+    trainer::RunSpec spec;
+    trainer::GaState state;
+    bool resuming = !resume_dir.empty();
+    if (resuming) {
+      std::tie(spec, state) = trainer::load_run(resume_dir);
+      spec.command += " # resumed: " + command;
+    } else {
+      ga.validate();
+      spec.dir = out_dir;
+      spec.ga = ga;
+      ev.process.server_cmd = server_cmd.empty() ? std::vector<std::string>{sibling_program("minisim")}
+                                                 : split_words(server_cmd);
+      ev.process.player_cmd = player_cmd.empty() ? std::vector<std::string>{sibling_program("keepaway_player")}
+                                                 : split_words(player_cmd);
+      if (ev.process.server_cmd.empty()) throw CLI::ValidationError("--server-cmd must not be empty");
+      if (ev.process.player_cmd.empty()) throw CLI::ValidationError("--player-cmd must not be empty");
+      ev.process.minisim_flags = !rcssserver;
+      ev.process.connect_wait = connect_wait == "gap" ? trainer::ConnectWait::kGap : trainer::ConnectWait::kSockets;
+      ev.process.kickoff = kickoff == "server" ? trainer::Kickoff::kServer : trainer::Kickoff::kTrainer;
+      if (ev.process.launch_gap_ms < 0) throw CLI::ValidationError("--launch-gap-ms must be >= 0");
+      if (ev.process.match_timeout_s < 0) throw CLI::ValidationError("--match-timeout must be >= 0");
+      ev.process.work_dir = work_dir.empty() ? fs::absolute(fs::path(out_dir) / "matches") : fs::absolute(work_dir);
+      spec.evaluator = ev;
+      spec.command = command;
+    }
+    spec.evaluator.process.jobs = jobs;
+    spec.plot_script = plot_script;
+    spec.stop_after_generation = stop_after;
+
+    fs::create_directories(spec.dir);
+    log->sinks().push_back(
+        std::make_shared<spdlog::sinks::basic_file_sink_mt>((spec.dir / trainer::RunFiles::kLog).string(), false));
+    log->flush_on(spdlog::level::info);
+    trainer::TrainingRun run(spec, log);
+    if (!resuming) state = run.start_state();
+    log->info("trainer {} seed {} (GA streams ga.init, ga.selection, ga.crossover, ga.mutation, ga.evaluation), "
+              "jobs {}", resuming ? "resuming" : "starting", spec.ga.seed, jobs);
+    run.run(state);
+    return 0;
+  } catch (const CLI::ValidationError& e) {
+    std::cerr << "trainer: " << e.what() << "\n";
+    return 2;
+  } catch (const std::invalid_argument& e) {
+    std::cerr << "trainer: " << e.what() << "\n";
+    return 2;
+  } catch (const std::exception& e) {
+    log->error("{}", e.what());
+    return 1;
+  }
+}

@@ -1,0 +1,62 @@
+// Roulette-wheel selection, one-point crossover and Gaussian mutation; every draw from the caller's stream.
+#include "trainer/operators.hpp"
+
+#include <algorithm>
+#include <stdexcept>
+
+namespace trainer {
+
+std::size_t roulette_select(std::span<const double> fitness, std::mt19937_64& rng) {
+  if (fitness.empty()) throw std::invalid_argument("roulette_select: empty population");
+  double total = 0.0;
+  for (const double f : fitness) total += std::max(f, 0.0);
+  std::uniform_real_distribution<double> uniform(0.0, 1.0);
+  const double u = uniform(rng);
+  if (!(total > 0.0)) {
+    const auto i = static_cast<std::size_t>(u * static_cast<double>(fitness.size()));
+    return std::min(i, fitness.size() - 1);
+  }
+  const double target = u * total;
+  double acc = 0.0;
+  std::size_t last_positive = 0;
+  for (std::size_t i = 0; i < fitness.size(); ++i) {
+    const double f = std::max(fitness[i], 0.0);
+    if (f <= 0.0) continue;
+    acc += f;
+    last_positive = i;
+    if (target < acc) return i;
+  }
+  return last_positive;  // rounding: u*total landed on the very end
+}
+
+std::size_t one_point_crossover(const Genome& a, const Genome& b, double rate, std::mt19937_64& rng,
+                                Genome& child_a, Genome& child_b) {
+  if (a.genes.size() != b.genes.size()) throw std::invalid_argument("one_point_crossover: parents differ in length");
+  child_a = a;
+  child_b = b;
+  const std::size_t n = a.genes.size();
+  std::uniform_real_distribution<double> uniform(0.0, 1.0);
+  if (n < 2 || !(uniform(rng) < rate)) return 0;
+  std::uniform_int_distribution<std::size_t> cut_dist(1, n - 1);
+  const std::size_t cut = cut_dist(rng);
+  for (std::size_t i = cut; i < n; ++i) {
+    child_a.genes[i] = b.genes[i];
+    child_b.genes[i] = a.genes[i];
+  }
+  return cut;
+}
+
+std::size_t mutate_gaussian(Genome& genome, double rate, double sigma, const GeneBounds& bounds,
+                            std::mt19937_64& rng) {
+  std::uniform_real_distribution<double> uniform(0.0, 1.0);
+  std::normal_distribution<double> normal(0.0, sigma);
+  std::size_t mutated = 0;
+  for (double& g : genome.genes) {
+    if (!(uniform(rng) < rate)) continue;
+    g = std::clamp(g + normal(rng), bounds.lo, bounds.hi);
+    ++mutated;
+  }
+  return mutated;
+}
+
+}  // namespace trainer

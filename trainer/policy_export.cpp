@@ -1,0 +1,83 @@
+// Genome <-> policy file mapping in the documented gene order (keeper, layer, row-major weights, biases).
+#include "trainer/policy_export.hpp"
+
+#include <stdexcept>
+#include <string>
+
+namespace trainer {
+
+keepaway::InputScaling trainer_input_scaling(const GenomeLayout& layout) {
+  const int n = layout.keepers;
+  keepaway::InputScaling s;
+  s.offset.assign(static_cast<std::size_t>(layout.inputs()), 0.0);
+  s.scale.assign(static_cast<std::size_t>(layout.inputs()), 0.1);
+  // The last n - 1 inputs are angles (FORMAT.md, group 7).
+  for (int i = layout.inputs() - (n - 1); i < layout.inputs(); ++i) s.scale[static_cast<std::size_t>(i)] = 1.0 / 90.0;
+  return s;
+}
+
+keepaway::PolicyFile genome_to_policy(const GenomeLayout& layout, const Genome& genome,
+                                      keepaway::Provenance provenance) {
+  if (genome.genes.size() != layout.gene_count()) {
+    throw std::invalid_argument("genome has " + std::to_string(genome.genes.size()) + " genes, the layout needs " +
+                                std::to_string(layout.gene_count()));
+  }
+  keepaway::PolicyFile policy;
+  policy.keepers = layout.keepers;
+  policy.takers = layout.takers;
+  policy.layer_sizes = layout.layer_sizes();
+  policy.activation = keepaway::Activation::kTanh;
+  policy.output_activation = keepaway::Activation::kLinear;
+  policy.input_scaling = trainer_input_scaling(layout);
+  policy.provenance = std::move(provenance);
+  std::size_t g = 0;
+  for (int k = 1; k <= layout.keepers; ++k) {
+    keepaway::KeeperBlock block;
+    block.uniform = k;
+    for (std::size_t l = 0; l + 1 < policy.layer_sizes.size(); ++l) {
+      keepaway::DenseLayer layer;
+      layer.inputs = policy.layer_sizes[l];
+      layer.outputs = policy.layer_sizes[l + 1];
+      const auto w = static_cast<std::size_t>(layer.inputs) * static_cast<std::size_t>(layer.outputs);
+      layer.weights.assign(genome.genes.begin() + static_cast<std::ptrdiff_t>(g),
+                           genome.genes.begin() + static_cast<std::ptrdiff_t>(g + w));
+      g += w;
+      if (layout.biases) {
+        const auto b = static_cast<std::size_t>(layer.outputs);
+        layer.biases.assign(genome.genes.begin() + static_cast<std::ptrdiff_t>(g),
+                            genome.genes.begin() + static_cast<std::ptrdiff_t>(g + b));
+        g += b;
+      } else {
+        layer.biases.assign(static_cast<std::size_t>(layer.outputs), 0.0);
+      }
+      block.layers.push_back(std::move(layer));
+    }
+    policy.blocks.push_back(std::move(block));
+  }
+  return policy;
+}
+
+Genome policy_to_genome(const GenomeLayout& layout, const keepaway::PolicyFile& policy) {
+  if (policy.keepers != layout.keepers || policy.takers != layout.takers ||
+      policy.layer_sizes != layout.layer_sizes()) {
+    throw std::invalid_argument("policy shape does not match the trainer's network layout");
+  }
+  Genome genome;
+  for (int k = 1; k <= layout.keepers; ++k) {
+    const keepaway::KeeperBlock* block = policy.block_for(k);
+    if (block == nullptr) throw std::invalid_argument("policy has no block for keeper " + std::to_string(k));
+    for (const keepaway::DenseLayer& layer : block->layers) {
+      genome.genes.insert(genome.genes.end(), layer.weights.begin(), layer.weights.end());
+      if (layout.biases) genome.genes.insert(genome.genes.end(), layer.biases.begin(), layer.biases.end());
+    }
+  }
+  if (genome.genes.size() != layout.gene_count()) throw std::invalid_argument("policy has the wrong gene count");
+  return genome;
+}
+
+void write_genome_policy(const GenomeLayout& layout, const Genome& genome, const std::filesystem::path& path,
+                         keepaway::Provenance provenance) {
+  keepaway::save_policy_file(path, genome_to_policy(layout, genome, std::move(provenance)));
+}
+
+}  // namespace trainer

@@ -1,0 +1,26 @@
+// Ranking and summary statistics of a population.
+#include "trainer/population.hpp"
+
+#include <algorithm>
+#include <numeric>
+
+namespace trainer {
+
+std::vector<std::size_t> rank_by_fitness(const Population& pop) {
+  std::vector<std::size_t> order(pop.size());
+  std::iota(order.begin(), order.end(), std::size_t{0});
+  std::stable_sort(order.begin(), order.end(), [&pop](std::size_t a, std::size_t b) {
+    if (pop[a].fitness != pop[b].fitness) return pop[a].fitness > pop[b].fitness;
+    return pop[a].id < pop[b].id;
+  });
+  return order;
+}
+
+double mean_fitness(const Population& pop) {
+  if (pop.empty()) return 0.0;
+  double sum = 0.0;
+  for (const Individual& ind : pop) sum += ind.fitness;
+  return sum / static_cast<double>(pop.size());
+}
+
+}  // namespace trainer

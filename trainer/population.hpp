@@ -1,0 +1,30 @@
+// Individual (a genome with its measured fitness) and Population, the GA's unit of work.
+#pragma once
+
+#include <cstdint>
+#include <vector>
+
+#include "trainer/genome.hpp"
+
+namespace trainer {
+
+/// A genome with the fitness measured for it.
+struct Individual {
+  std::uint64_t id = 0;   ///< unique within a run, in creation order
+  int born = 0;           ///< generation it was created in (0 = pre-evolution)
+  Genome genome;
+  double fitness = 0.0;   ///< mean episode duration, s
+  int episodes = 0;       ///< episodes that fitness is the mean of (0 = not evaluated)
+  bool operator==(const Individual&) const = default;
+};
+
+/// The chromosomes of one generation.
+using Population = std::vector<Individual>;
+
+/// Indices of `pop` ordered by fitness, best first; ties by lower id first (deterministic).
+std::vector<std::size_t> rank_by_fitness(const Population& pop);
+
+/// Mean fitness of `pop`, s (0 when empty).
+double mean_fitness(const Population& pop);
+
+}  // namespace trainer

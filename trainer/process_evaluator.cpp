@@ -1,0 +1,321 @@
+// ProcessEvaluator: per attempt a fresh directory, free ports, the server, keepers then takers launched in order,
+// a poll loop over the .kwy log and the children (done, crashed, hung), and the children always reaped.
+#include "trainer/process_evaluator.hpp"
+
+#include <unistd.h>
+
+#include <algorithm>
+#include <atomic>
+#include <chrono>
+#include <fstream>
+#include <mutex>
+#include <sstream>
+#include <stdexcept>
+#include <thread>
+
+#include "trainer/coach_start.hpp"
+#include "trainer/kwy_log.hpp"
+#include "trainer/random_streams.hpp"
+#include "trainer/subprocess.hpp"
+
+namespace trainer {
+namespace {
+
+namespace fs = std::filesystem;
+using Clock = std::chrono::steady_clock;
+
+constexpr auto kPoll = std::chrono::milliseconds(10);
+constexpr const char* kLogName = "match";
+
+/// Whether a UDP socket on `port` is listed in /proc/net/udp or udp6.
+bool udp_port_in_use(int port) {
+  for (const char* table : {"/proc/net/udp", "/proc/net/udp6"}) {
+    std::ifstream in(table);
+    std::string line;
+    std::getline(in, line);  // header
+    while (std::getline(in, line)) {
+      std::istringstream fields(line);
+      std::string slot;
+      std::string local;
+      fields >> slot >> local;
+      const auto colon = local.rfind(':');
+      if (colon == std::string::npos) continue;
+      if (std::stoi(local.substr(colon + 1), nullptr, 16) == port) return true;
+    }
+  }
+  return false;
+}
+
+/// Sockets open in process `pid` (-1 when /proc cannot tell).
+int count_sockets(pid_t pid) {
+  std::error_code ec;
+  fs::directory_iterator it(fs::path("/proc") / std::to_string(pid) / "fd", ec);
+  if (ec) return -1;
+  int n = 0;
+  for (const auto& entry : it) {
+    const auto target = fs::read_symlink(entry.path(), ec);
+    if (!ec && target.string().rfind("socket:", 0) == 0) ++n;
+  }
+  return n;
+}
+
+std::string join(const std::vector<std::string>& v) {
+  std::string s;
+  for (const auto& a : v) s += (s.empty() ? "" : " ") + a;
+  return s;
+}
+
+/// Episodes in the match's log (the fixed name first, any other .kwy in the directory otherwise).
+std::vector<KwyEpisode> read_episodes(const fs::path& dir) {
+  auto log = read_kwy(dir / (std::string(kLogName) + ".kwy"));
+  if (!log) {
+    std::error_code ec;
+    for (const auto& entry : fs::directory_iterator(dir, ec)) {
+      if (entry.path().extension() == ".kwy") {
+        log = read_kwy(entry.path());
+        break;
+      }
+    }
+  }
+  return log ? log->episodes : std::vector<KwyEpisode>{};
+}
+
+}  // namespace
+
+ProcessEvaluator::ProcessEvaluator(ProcessEvaluatorOptions options, std::shared_ptr<spdlog::logger> logger)
+    : options_(std::move(options)), log_(std::move(logger)) {
+  if (!log_) throw std::invalid_argument("ProcessEvaluator: logger required");
+  if (options_.server_cmd.empty()) throw std::invalid_argument("--server-cmd must not be empty");
+  if (options_.player_cmd.empty()) throw std::invalid_argument("--player-cmd must not be empty");
+  if (options_.jobs < 1 || options_.jobs > 256) {
+    throw std::invalid_argument("--jobs " + std::to_string(options_.jobs) + " is out of range (allowed: 1..256)");
+  }
+  if (options_.match_timeout_s < 0.0) throw std::invalid_argument("--match-timeout must be >= 0");
+  if (!options_.write_policy) throw std::invalid_argument("ProcessEvaluator: write_policy required");
+  if (options_.work_dir.empty()) throw std::invalid_argument("ProcessEvaluator: work directory required");
+  // Programs given as paths are made absolute: every child runs in its own match directory.
+  for (auto* cmd : {&options_.server_cmd, &options_.player_cmd}) {
+    if (cmd->front().find('/') != std::string::npos) cmd->front() = fs::absolute(cmd->front()).string();
+  }
+  fs::create_directories(options_.work_dir);
+  options_.work_dir = fs::absolute(options_.work_dir);
+}
+
+std::vector<std::string> ProcessEvaluator::server_command(const EvalRequest& request, const std::vector<int>& ports,
+                                                          const fs::path& log_dir) const {
+  const std::uint64_t seed = derive_seed(request.seed, "server") & 0x7fffffffULL;
+  std::vector<std::string> argv = options_.server_cmd;
+  const std::vector<std::string> classic = {
+      "server::port=" + std::to_string(ports.at(0)),
+      "server::coach_port=" + std::to_string(ports.at(1)),
+      "server::olcoach_port=" + std::to_string(ports.at(2)),
+      "server::synch_mode=true",
+      "server::keepaway=true",
+      "server::keepaway_start=-1",
+      "server::half_time=-1",
+      "server::use_offside=false",
+      "server::forbid_kick_off_offside=false",
+      "server::stamina_inc_max=3500",
+      "server::synch_offset=80",
+      "server::visible_angle=360",
+      "server::drop_ball_time=0",
+      "server::keepaway_logging=true",
+      "server::keepaway_log_dir=" + log_dir.string(),
+      "server::keepaway_log_fixed=true",
+      "server::keepaway_log_dated=false",
+      std::string("server::keepaway_log_fixed_name=") + kLogName,
+      "server::game_logging=false",
+      "server::text_logging=false",
+      "server::random_seed=" + std::to_string(seed),
+  };
+  argv.insert(argv.end(), classic.begin(), classic.end());
+  argv.insert(argv.end(), options_.server_args.begin(), options_.server_args.end());
+  if (options_.minisim_flags) {
+    argv.insert(argv.end(), {"--max-episodes", std::to_string(request.episodes), "--seed", std::to_string(seed)});
+  }
+  return argv;
+}
+
+ProcessEvaluator::Attempt ProcessEvaluator::run_attempt_(const EvalRequest& request, const fs::path& dir) const {
+  Attempt result;
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  const fs::path policy = dir / "policy.json";
+  options_.write_policy(*request.genome, policy);
+
+  const std::vector<int> ports = pick_free_udp_ports(3);
+  const auto server_argv = server_command(request, ports, dir);
+  std::ofstream(dir / "commands.txt") << join(server_argv) << "\n";
+  const double timeout_s =
+      options_.match_timeout_s > 0.0 ? options_.match_timeout_s : 60.0 + 10.0 * request.episodes;
+  const auto deadline = Clock::now() + std::chrono::duration_cast<Clock::duration>(
+                                           std::chrono::duration<double>(timeout_s));
+
+  ChildProcess server(server_argv, dir, dir / "server.log");
+  struct Player {
+    std::string name;
+    std::unique_ptr<ChildProcess> proc;
+  };
+  std::vector<Player> players;
+  const auto stop_all = [&] {
+    for (auto& p : players) p.proc->stop(std::chrono::milliseconds(1000));
+    server.stop(std::chrono::milliseconds(1000));
+  };
+  const auto fail = [&](std::string why) {
+    stop_all();
+    result.ok = false;
+    result.failure = std::move(why);
+    return result;
+  };
+
+  const auto wait_until = [&](const std::function<bool()>& ready, double limit_s) {
+    const auto until = Clock::now() + std::chrono::duration_cast<Clock::duration>(
+                                          std::chrono::duration<double>(limit_s));
+    while (!ready()) {
+      if (Clock::now() >= until || server.poll()) return false;
+      std::this_thread::sleep_for(kPoll);
+    }
+    return true;
+  };
+
+  bool count_connections = options_.connect_wait == ConnectWait::kSockets;
+  int baseline = 0;
+  if (count_connections) {
+    if (!wait_until([&] { return udp_port_in_use(ports[0]); }, options_.connect_timeout_s)) {
+      if (auto e = server.poll()) return fail("the server exited at start-up (" + e->describe() + ")");
+      log_->warn("match {}: the server did not bind port {} within {} s; launching players anyway", request.label,
+                 ports[0], options_.connect_timeout_s);
+      count_connections = false;
+    } else {
+      wait_until([&] { return udp_port_in_use(ports[1]) && udp_port_in_use(ports[2]); }, 0.2);
+      baseline = count_sockets(server.pid());
+      if (baseline < 0) count_connections = false;
+    }
+  }
+
+  const int total = options_.keepers + options_.takers;
+  for (int i = 0; i < total; ++i) {
+    const bool keeper = i < options_.keepers;
+    const int number = keeper ? i + 1 : i - options_.keepers + 1;
+    std::string name = (keeper ? "keeper" : "taker") + std::to_string(number);
+    std::vector<std::string> argv = options_.player_cmd;
+    const std::vector<std::string> args = {
+        "--role", keeper ? "keeper" : "taker", "--keepers", std::to_string(options_.keepers), "--takers",
+        std::to_string(options_.takers), "--host", "127.0.0.1", "--port", std::to_string(ports[0]), "--team",
+        keeper ? options_.keeper_team : options_.taker_team, "--policy",
+        keeper ? "nn:" + policy.string() : options_.taker_policy, "--seed",
+        std::to_string(derive_seed(request.seed, name) & 0x7fffffffULL)};
+    argv.insert(argv.end(), args.begin(), args.end());
+    if (i == 0) std::ofstream(dir / "commands.txt", std::ios::app) << join(argv) << "\n";
+    if (options_.launch_gap_ms > 0 && i > 0) std::this_thread::sleep_for(std::chrono::milliseconds(options_.launch_gap_ms));
+    try {
+      players.push_back({name, std::make_unique<ChildProcess>(argv, dir, dir / (name + ".log"))});
+    } catch (const std::exception& e) {
+      return fail(e.what());
+    }
+    if (count_connections && (keeper || i == total - 1)) {  // keepers in turn; takers' order does not matter
+      ChildProcess& proc = *players.back().proc;
+      const bool connected = wait_until(
+          [&] { return count_sockets(server.pid()) >= baseline + i + 1 || proc.poll().has_value(); },
+          options_.connect_timeout_s);
+      if (!connected && !server.poll()) {
+        log_->warn("match {}: no new server socket for {} within {} s; no longer waiting for connections",
+                   request.label, name, options_.connect_timeout_s);
+        count_connections = false;
+      }
+    }
+  }
+
+  CoachStart coach;
+  if (options_.kickoff == Kickoff::kTrainer) {
+    std::string error;
+    if (!coach.start(ports[1], options_.connect_timeout_s, error)) return fail(error);
+  }
+
+  const auto n = static_cast<std::size_t>(request.episodes);
+  while (true) {
+    auto episodes = read_episodes(dir);
+    if (episodes.size() >= n) {
+      stop_all();
+      for (std::size_t e = 0; e < n; ++e) result.durations_s.push_back(episodes[e].duration_cycles * options_.cycle_s);
+      result.ok = true;
+      return result;
+    }
+    std::string ended;
+    if (auto e = server.poll()) ended = "the server ended (" + e->describe() + ")";
+    for (auto& p : players) {
+      if (!ended.empty()) break;
+      if (auto e = p.proc->poll()) ended = p.name + " ended (" + e->describe() + ")";
+    }
+    if (!ended.empty()) {
+      episodes = read_episodes(dir);  // the server may have finished the log as it exited
+      if (episodes.size() >= n) continue;
+      return fail(ended + " after " + std::to_string(episodes.size()) + " of " + std::to_string(n) + " episodes");
+    }
+    if (Clock::now() >= deadline) {
+      return fail("timed out after " + std::to_string(timeout_s) + " s with " + std::to_string(episodes.size()) +
+                  " of " + std::to_string(n) + " episodes");
+    }
+    std::this_thread::sleep_for(kPoll);
+  }
+}
+
+EvalResult ProcessEvaluator::run_match_(const EvalRequest& request) const {
+  std::vector<std::string> dirs;
+  std::string failures;
+  for (int attempt = 1; attempt <= 2; ++attempt) {
+    const fs::path dir = options_.work_dir / (request.label + "-a" + std::to_string(attempt));
+    Attempt a;
+    try {
+      a = run_attempt_(request, dir);
+    } catch (const std::exception& e) {
+      a.ok = false;
+      a.failure = e.what();
+    }
+    if (a.ok) {
+      if (!options_.keep_logs) {
+        std::error_code ec;
+        fs::remove_all(dir, ec);
+      }
+      return EvalResult{std::move(a.durations_s)};
+    }
+    dirs.push_back(dir.string());
+    failures += (failures.empty() ? "" : "; ") + ("attempt " + std::to_string(attempt) + ": " + a.failure);
+    if (attempt == 1) log_->warn("match {} failed ({}), logs in {}; retrying once", request.label, a.failure, dir.string());
+  }
+  throw EvaluationError("match " + request.label + " failed twice (" + failures + "); logs in " + dirs[0] + " and " +
+                        dirs[1]);
+}
+
+std::vector<EvalResult> ProcessEvaluator::evaluate(std::span<const EvalRequest> requests) {
+  std::vector<EvalResult> results(requests.size());
+  std::vector<std::string> errors(requests.size());
+  std::atomic<std::size_t> next{0};
+  std::atomic<bool> abort{false};
+  const auto worker = [&] {
+    while (!abort.load()) {
+      const std::size_t i = next.fetch_add(1);
+      if (i >= requests.size()) return;
+      try {
+        if (requests[i].genome == nullptr || requests[i].episodes < 1) {
+          throw EvaluationError("bad evaluation request " + requests[i].label);
+        }
+        results[i] = run_match_(requests[i]);
+      } catch (const std::exception& e) {
+        errors[i] = e.what();
+        abort.store(true);
+      }
+    }
+  };
+  const auto threads = std::min<std::size_t>(static_cast<std::size_t>(options_.jobs), requests.size());
+  std::vector<std::thread> pool;
+  for (std::size_t t = 1; t < threads; ++t) pool.emplace_back(worker);
+  worker();
+  for (auto& t : pool) t.join();
+  for (const std::string& e : errors) {
+    if (!e.empty()) throw EvaluationError(e);
+  }
+  return results;
+}
+
+}  // namespace trainer

@@ -1,0 +1,80 @@
+// ProcessEvaluator: one match per evaluation, a server (minisim or any rcssserver-compatible binary) in synchronous
+// keepaway mode plus keeper and taker processes, the fitness read from the server's .kwy log.
+#pragma once
+
+#include <filesystem>
+#include <functional>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include <spdlog/logger.h>
+
+#include "trainer/evaluator.hpp"
+
+namespace trainer {
+
+/// How the evaluator makes the players connect in order (keepers first, by number; the side decides the role).
+enum class ConnectWait {
+  kSockets,  ///< wait until the server's UDP port is bound and it has opened one socket per connected player
+  kGap,      ///< only wait launch_gap_ms between launches
+};
+
+/// Who kicks the match off.
+enum class Kickoff {
+  kTrainer,  ///< the evaluator connects as the offline coach once every player has joined and sends (start)
+  kServer,   ///< the server does (e.g. --server-arg server::keepaway_start=1)
+};
+
+/// Settings of the process evaluator.
+struct ProcessEvaluatorOptions {
+  std::vector<std::string> server_cmd{"minisim"};          ///< program and its own leading arguments
+  std::vector<std::string> player_cmd{"keepaway_player"};  ///< program and its own leading arguments
+  std::vector<std::string> server_args;  ///< extra server tokens, after the classic set-up (so they override it)
+  bool minisim_flags = true;             ///< pass `--max-episodes N --seed S` (off for a real rcssserver)
+  int jobs = 1;                          ///< matches in parallel
+  double match_timeout_s = 0.0;          ///< per attempt; 0 = 60 s + 10 s per episode
+  std::filesystem::path work_dir;        ///< match directories are created here
+  bool keep_logs = false;                ///< keep the directories of successful matches too
+  int keepers = 3;
+  int takers = 2;
+  std::string keeper_team = "keepers";
+  std::string taker_team = "takers";
+  std::string taker_policy = "hand";
+  ConnectWait connect_wait = ConnectWait::kSockets;
+  Kickoff kickoff = Kickoff::kTrainer;
+  int launch_gap_ms = 20;                ///< pause between launches, ms
+  double connect_timeout_s = 5.0;        ///< longest wait for one connection (then go on), s
+  double cycle_s = 0.1;                  ///< duration of one simulator cycle, s
+  /// Writes the keepers' policy file for a genome (required).
+  std::function<void(const Genome&, const std::filesystem::path&)> write_policy;
+};
+
+/// Spawns matches as processes, `jobs` at a time. A crashed or hung attempt is retried once (new ports, new
+/// directory); a second failure throws EvaluationError naming the match and both log directories.
+class ProcessEvaluator final : public Evaluator {
+ public:
+  /// Throws std::invalid_argument on bad options.
+  ProcessEvaluator(ProcessEvaluatorOptions options, std::shared_ptr<spdlog::logger> logger);
+  std::vector<EvalResult> evaluate(std::span<const EvalRequest> requests) override;
+  std::string name() const override { return "process"; }
+  const ProcessEvaluatorOptions& options() const { return options_; }
+
+  /// The server command line of one match (tokens of the classic keepaway set-up).
+  std::vector<std::string> server_command(const EvalRequest& request, const std::vector<int>& ports,
+                                          const std::filesystem::path& log_dir) const;
+
+ private:
+  struct Attempt {
+    bool ok = false;
+    std::vector<double> durations_s;
+    std::string failure;  ///< what went wrong, when !ok
+  };
+  Attempt run_attempt_(const EvalRequest& request, const std::filesystem::path& dir) const;
+  EvalResult run_match_(const EvalRequest& request) const;
+
+  ProcessEvaluatorOptions options_;
+  std::shared_ptr<spdlog::logger> log_;
+};
+
+}  // namespace trainer

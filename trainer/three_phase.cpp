@@ -1,0 +1,199 @@
+// The three-phase schedule: random population measured with N_B -> best list; generations measured with N_D whose
+// best re-measured with N_B may enter the list; the list re-measured with N_A picks the result.
+#include "trainer/three_phase.hpp"
+
+#include <algorithm>
+#include <stdexcept>
+#include <string>
+
+#include "trainer/operators.hpp"
+
+namespace trainer {
+
+ThreePhaseGa::ThreePhaseGa(GaConfig config, Evaluator& evaluator, std::shared_ptr<spdlog::logger> logger)
+    : config_(std::move(config)), evaluator_(evaluator), log_(std::move(logger)) {
+  config_.validate();
+  if (!log_) throw std::invalid_argument("ThreePhaseGa: logger required");
+}
+
+GaState ThreePhaseGa::initial_state() const {
+  GaState s;
+  s.streams = make_streams(config_.seed);
+  return s;
+}
+
+void ThreePhaseGa::evaluate_(std::vector<Individual*> inds, int episodes, const char* tag, GaState& state,
+                             GenerationRow& row) {
+  if (inds.empty()) return;
+  std::vector<EvalRequest> requests;
+  requests.reserve(inds.size());
+  for (Individual* ind : inds) {
+    EvalRequest r;
+    r.genome = &ind->genome;
+    r.episodes = episodes;
+    r.seed = state.streams.evaluation();
+    r.label = "g" + std::to_string(row.generation) + "-id" + std::to_string(ind->id) + "-" + tag;
+    requests.push_back(std::move(r));
+  }
+  const std::vector<EvalResult> results = evaluator_.evaluate(requests);
+  if (results.size() != requests.size()) throw EvaluationError("evaluator returned a wrong number of results");
+  for (std::size_t i = 0; i < inds.size(); ++i) {
+    const auto& d = results[i].durations_s;
+    if (d.size() != static_cast<std::size_t>(episodes)) {
+      throw EvaluationError("evaluation " + requests[i].label + " returned " + std::to_string(d.size()) +
+                            " episodes, expected " + std::to_string(episodes));
+    }
+    double sum = 0.0;
+    for (const double x : d) sum += x;
+    inds[i]->fitness = sum / static_cast<double>(episodes);
+    inds[i]->episodes = episodes;
+  }
+  row.evaluations += static_cast<std::int64_t>(inds.size());
+  row.episodes += static_cast<std::int64_t>(inds.size()) * episodes;
+  state.total_evaluations += static_cast<std::int64_t>(inds.size());
+  state.total_episodes += static_cast<std::int64_t>(inds.size()) * episodes;
+}
+
+Population ThreePhaseGa::breed(const Population& parents, GaState& state, int generation) const {
+  std::vector<double> fitness;
+  fitness.reserve(parents.size());
+  for (const Individual& p : parents) fitness.push_back(p.fitness);
+  if (config_.roulette_window && !fitness.empty()) {
+    const double low = *std::min_element(fitness.begin(), fitness.end());
+    for (double& f : fitness) f -= low;  // the worst gets weight 0; all equal falls back to uniform
+  }
+  Population children;
+  const auto size = static_cast<std::size_t>(config_.population);
+  children.reserve(size + 1);
+  while (children.size() < size) {
+    const Individual& a = parents[roulette_select(fitness, state.streams.selection)];
+    const Individual& b = parents[roulette_select(fitness, state.streams.selection)];
+    Individual ca;
+    Individual cb;
+    one_point_crossover(a.genome, b.genome, config_.crossover_rate, state.streams.crossover, ca.genome, cb.genome);
+    for (Individual* c : {&ca, &cb}) {
+      mutate_gaussian(c->genome, config_.mutation_rate, config_.mutation_sigma, config_.bounds,
+                      state.streams.mutation);
+      c->born = generation;
+    }
+    ca.id = state.next_id++;
+    children.push_back(std::move(ca));
+    if (children.size() < size) {
+      cb.id = state.next_id++;
+      children.push_back(std::move(cb));
+    }
+  }
+  return children;
+}
+
+void ThreePhaseGa::pre_evolution_(GaState& state) {
+  GenerationRow row;
+  row.generation = 0;
+  state.population.clear();
+  for (int i = 0; i < config_.population; ++i) {
+    Individual ind;
+    ind.id = state.next_id++;
+    ind.born = 0;
+    ind.genome = random_genome(config_.layout.gene_count(), config_.bounds, state.streams.init);
+    state.population.push_back(std::move(ind));
+  }
+  std::vector<Individual*> all;
+  for (Individual& ind : state.population) all.push_back(&ind);
+  evaluate_(all, config_.episodes_best, "nb", state, row);
+  BestList list(static_cast<std::size_t>(config_.best_list_size));
+  list.seed_from(state.population);
+  state.best_list = list.items();
+  const auto order = rank_by_fitness(state.population);
+  row.best = state.population[order.front()].fitness;
+  row.mean = mean_fitness(state.population);
+  row.best_list_min = list.min_fitness();
+  row.best_list_max = list.max_fitness();
+  state.history.push_back(row);
+  state.generation = 0;
+  state.stall = 0;
+  state.phase = config_.max_generations > 0 ? Phase::kEvolution : Phase::kPostEvolution;
+  if (config_.max_generations == 0) state.stop_reason = "max generations";
+}
+
+void ThreePhaseGa::generation_(GaState& state) {
+  const int g = state.generation + 1;
+  GenerationRow row;
+  row.generation = g;
+  state.population = breed(state.population, state, g);
+  std::vector<Individual*> all;
+  for (Individual& ind : state.population) all.push_back(&ind);
+  evaluate_(all, config_.episodes_generation, "nd", state, row);
+
+  BestList list(static_cast<std::size_t>(config_.best_list_size));
+  list.assign(state.best_list);
+  const double before_max = list.max_fitness();
+  // The k best of the generation that beat the list's minimum are re-measured with N_B episodes.
+  std::vector<Individual> candidates;
+  for (const std::size_t i : rank_by_fitness(state.population)) {
+    if (candidates.size() >= static_cast<std::size_t>(config_.best_list_size)) break;
+    if (!list.beats_minimum(state.population[i].fitness)) break;  // ranked: the rest cannot beat it either
+    candidates.push_back(state.population[i]);
+  }
+  std::vector<Individual*> ptrs;
+  for (Individual& c : candidates) ptrs.push_back(&c);
+  evaluate_(ptrs, config_.episodes_best, "nb", state, row);
+  int entered = 0;
+  for (const Individual& c : candidates) entered += list.offer(c) ? 1 : 0;
+  state.best_list = list.items();
+
+  const auto order = rank_by_fitness(state.population);
+  row.best = state.population[order.front()].fitness;
+  row.mean = mean_fitness(state.population);
+  row.best_list_min = list.min_fitness();
+  row.best_list_max = list.max_fitness();
+  state.history.push_back(row);
+  state.generation = g;
+  state.stall = list.max_fitness() > before_max ? 0 : state.stall + 1;
+  log_->debug("generation {}: {} candidates re-measured, {} entered the best list", g, candidates.size(), entered);
+  if (g >= config_.max_generations) {
+    state.phase = Phase::kPostEvolution;
+    state.stop_reason = "max generations";
+  } else if (state.stall >= config_.convergence_limit) {
+    state.phase = Phase::kPostEvolution;
+    state.stop_reason = "converged";
+  }
+}
+
+void ThreePhaseGa::post_evolution_(GaState& state) {
+  GenerationRow scratch;  // post-evolution is counted in the totals, not in generations.csv
+  scratch.generation = state.generation + 1;
+  state.final_scores = state.best_list;
+  std::vector<Individual*> ptrs;
+  for (Individual& ind : state.final_scores) ptrs.push_back(&ind);
+  evaluate_(ptrs, config_.episodes_final, "na", state, scratch);
+  BestList ranked(state.final_scores.size());
+  ranked.assign(state.final_scores);
+  state.final_scores = ranked.items();
+  state.phase = Phase::kDone;
+}
+
+void ThreePhaseGa::step(GaState& state) {
+  switch (state.phase) {
+    case Phase::kPreEvolution: pre_evolution_(state); break;
+    case Phase::kEvolution: generation_(state); break;
+    case Phase::kPostEvolution: post_evolution_(state); break;
+    case Phase::kDone: break;
+  }
+}
+
+void ThreePhaseGa::evolve(GaState& state, const StepCallback& after_step, const std::function<bool()>& stop) {
+  while (state.phase != Phase::kDone) {
+    step(state);
+    if (after_step) after_step(state);
+    if (stop && stop()) return;
+  }
+}
+
+const Individual& ThreePhaseGa::result(const GaState& state) {
+  if (state.phase != Phase::kDone || state.final_scores.empty()) {
+    throw std::logic_error("the run has not finished post-evolution");
+  }
+  return state.final_scores.front();
+}
+
+}  // namespace trainer

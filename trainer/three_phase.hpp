@@ -1,0 +1,54 @@
+// ThreePhaseGa: Eker and Akin's schedule (pre-evolution, evolution, post-evolution) as resumable steps.
+#pragma once
+
+#include <functional>
+#include <memory>
+
+#include <spdlog/logger.h>
+
+#include "trainer/best_list.hpp"
+#include "trainer/evaluator.hpp"
+#include "trainer/ga_config.hpp"
+#include "trainer/ga_state.hpp"
+
+namespace trainer {
+
+/// The algorithm (pagmo's noun): evolve(state) runs the schedule; step(state) one unit of it, after which the
+/// state can be checkpointed. Every random draw comes from the state's named streams, so a run continued from a
+/// checkpoint with a deterministic evaluator repeats an uninterrupted one exactly.
+class ThreePhaseGa {
+ public:
+  /// Called after every step with the updated state (checkpoint here).
+  using StepCallback = std::function<void(const GaState&)>;
+
+  /// `config` is validated (std::invalid_argument); the evaluator and logger must outlive the algorithm.
+  ThreePhaseGa(GaConfig config, Evaluator& evaluator, std::shared_ptr<spdlog::logger> logger);
+
+  /// The state of a new run: pre-evolution, streams from config.seed.
+  GaState initial_state() const;
+  /// Advances one unit: the whole pre-evolution, one generation, or the whole post-evolution.
+  void step(GaState& state);
+  /// Steps until done (or until `stop` returns true after a step); calls `after_step` after each.
+  void evolve(GaState& state, const StepCallback& after_step = {}, const std::function<bool()>& stop = {});
+
+  /// Children of one generation bred from `parents` (roulette, one-point crossover, Gaussian mutation).
+  Population breed(const Population& parents, GaState& state, int generation) const;
+  /// Winner of post-evolution (state.final_scores.front()); throws std::logic_error before it ran.
+  static const Individual& result(const GaState& state);
+
+  const GaConfig& config() const { return config_; }
+
+ private:
+  void pre_evolution_(GaState& state);
+  void generation_(GaState& state);
+  void post_evolution_(GaState& state);
+  /// Evaluates `inds` with `episodes` each, sets their fitness, counts into state and row.
+  void evaluate_(std::vector<Individual*> inds, int episodes, const char* tag, GaState& state,
+                 GenerationRow& row);
+
+  GaConfig config_;
+  Evaluator& evaluator_;
+  std::shared_ptr<spdlog::logger> log_;
+};
+
+}  // namespace trainer
