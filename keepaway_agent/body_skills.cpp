@@ -16,9 +16,14 @@ namespace {
 
 constexpr double kHoldDist_m = 0.875;   // player_size + ball_size + 0.7 x kickable_margin
 constexpr double kHoldTakerRadius_m = 5.0;
+constexpr double kHoldEdgeMargin_m = 1.5;  // hold points closer than this to the region's edge are avoided
 constexpr double kBrakeSpeed = 0.25;       // m/cycle above which a big turn is preceded by a braking dash
 constexpr double kInterceptReach = 0.75;   // fraction of the kickable distance counted as "in reach" next cycle
 constexpr double kInterceptShort_m = 0.5;  // run to this far short of the meeting point
+constexpr double kReceiveControl_m = 0.4;  // a receiver wants the ball's path this close to its body
+constexpr int kReceiveLook = 3;            // cycles ahead checked for the ball passing close without a dash
+constexpr double kReceiveMinSpeed = 0.6;   // m/cycle: slower balls are intercepted the usual way
+constexpr int kReceiveHorizon = 40;        // cycles of ball path searched for a meeting point
 
 Vec2 self_next(const WorldModel& wm) { return wm.self().pos + wm.self().vel; }
 
@@ -114,6 +119,35 @@ BodyCommand intercept(const WorldModel& wm, double back_up_within_m) {
   return c;
 }
 
+BodyCommand receive_ball(const WorldModel& wm, double back_up_within_m) {
+  const auto& self = wm.self();
+  // A slow ball is simply run down (stopping short of it, so as not to knock it away).
+  if (wm.ball().vel.norm() < kReceiveMinSpeed) return intercept(wm, back_up_within_m);
+  const double rate = wm.self_type().dash_power_rate * std::max(self.effort, 1e-3) * wm.server_params().maxpower;
+  const double top = std::min(wm.self_type().player_speed_max, rate / (1.0 - wm.self_type().player_decay));
+  // Already on the path: the ball passes within the control radius of where self drifts to in the next cycles.
+  for (int t = 1; t <= kReceiveLook; ++t) {
+    if (wm.self_pos_after(t).dist(wm.ball_pos_after(t)) < kReceiveControl_m) return turn_to_point(wm, wm.ball().pos, 10.0);
+  }
+  Vec2 target = wm.ball_pos_after(kReceiveHorizon);
+  for (int t = 1; t <= kReceiveHorizon; ++t) {
+    const Vec2 b = wm.ball_pos_after(t);
+    const double off = angle_diff_deg((b - self.pos).dir_deg(), self.body_deg);
+    const int run = t - (off > 15.0 ? 1 : 0);
+    // Distance covered in n dashes from rest: the first costs about 0.65 m of a cycle at top speed.
+    const double covered = run <= 0 ? 0.0 : std::max(rate * run * 0.9, top * run - 0.65 * top);
+    if (self.pos.dist(b) - kReceiveControl_m <= covered) {
+      target = b;
+      break;
+    }
+  }
+  const double dist = self.pos.dist(target);
+  const double tolerance = std::max(8.0, std::atan2(0.3, std::max(dist, 1e-3)) * 180.0 / 3.14159265358979);
+  BodyCommand c = go_to_point(wm, target, 0.3, tolerance, back_up_within_m);
+  if (c.kind == BodyCommand::Kind::kNone) c = turn_to_point(wm, wm.ball().pos, 10.0);
+  return c;
+}
+
 BodyCommand kick_to_velocity(const WorldModel& wm, Vec2 vel, bool* reached) {
   const auto& sp = wm.server_params();
   const auto& self = wm.self();
@@ -131,7 +165,7 @@ BodyCommand kick_to_velocity(const WorldModel& wm, Vec2 vel, bool* reached) {
   return BodyCommand::kick(power, normalize_deg(accel.dir_deg() - self.body_deg));
 }
 
-BodyCommand hold_ball(const WorldModel& wm, std::span<const Vec2> opponents) {
+BodyCommand hold_ball(const WorldModel& wm, std::span<const Vec2> opponents, Vec2 region_half_m) {
   const Vec2 me = self_next(wm);
   const Vec2* closest = nullptr;
   double best = kHoldTakerRadius_m;
@@ -146,7 +180,20 @@ BodyCommand hold_ball(const WorldModel& wm, std::span<const Vec2> opponents) {
   if (closest != nullptr) {
     // Away from the taker, turned 45 degrees toward the side the body already faces (the classic players' hold).
     const double away = (wm.self().pos - *closest).dir_deg();
-    dir = normalize_deg(away + (normalize_deg(wm.self().body_deg - away) >= 0.0 ? 45.0 : -45.0));
+    const double side = normalize_deg(wm.self().body_deg - away) >= 0.0 ? 45.0 : -45.0;
+    dir = normalize_deg(away + side);
+    if (region_half_m.x > 0.0 && region_half_m.y > 0.0) {
+      // Distance to the region's edge of a hold point; near the edge take the other side (or straight away).
+      auto margin = [&](double d) {
+        const Vec2 p = me + Vec2::polar_deg(kHoldDist_m, d);
+        return std::min(region_half_m.x - std::fabs(p.x), region_half_m.y - std::fabs(p.y));
+      };
+      if (margin(dir) < kHoldEdgeMargin_m) {
+        for (double alt : {normalize_deg(away - side), away}) {
+          if (margin(alt) > margin(dir)) dir = alt;
+        }
+      }
+    }
   } else {
     // Nobody close: just keep the ball where it is when it stays comfortably in reach.
     const Vec2 rel_next = wm.ball().pos - me;

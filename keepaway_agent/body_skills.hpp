@@ -26,11 +26,15 @@ int cycles_to_ball(const WorldModel& wm, Vec2 pos, double speed_m_per_cycle, int
 Vec2 self_intercept_point(const WorldModel& wm, int* cycles = nullptr);
 /// Runs to where self first meets the ball (backing up to points within `back_up_within_m` behind).
 BodyCommand intercept(const WorldModel& wm, double back_up_within_m = 0.0);
+/// A keeper receiving a pass: runs onto the ball's predicted path at the first point it can reach in time, so the
+/// ball passes within about 0.4 m of the body (or hits it), and waits there facing the ball.
+BodyCommand receive_ball(const WorldModel& wm, double back_up_within_m = 0.0);
 
 /// A kick giving the ball velocity `vel` (m/cycle) after the kick, at most maxpower; `reached` tells if it was possible.
 BodyCommand kick_to_velocity(const WorldModel& wm, Vec2 vel, bool* reached = nullptr);
-/// Keeps the kickable ball about 0.875 m from the body, on the side away from the closest of `opponents` within 5 m.
-BodyCommand hold_ball(const WorldModel& wm, std::span<const Vec2> opponents);
+/// Keeps the kickable ball about 0.875 m from the body, on the side away from the closest of `opponents` within 5 m;
+/// with a region half size (m, centred on the origin) given, prefers the side that keeps the ball further inside.
+BodyCommand hold_ball(const WorldModel& wm, std::span<const Vec2> opponents, Vec2 region_half_m = {0.0, 0.0});
 /// The pass kick toward `target` arriving with `end_speed` m/cycle; `reached` false when more kicks are needed.
 BodyCommand pass_kick(const WorldModel& wm, Vec2 target, double end_speed, bool* reached = nullptr);
 /// Neck moment that turns the head toward `target`, within the neck's range.

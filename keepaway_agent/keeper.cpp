@@ -18,6 +18,11 @@ constexpr double kTeammateSpeed = 1.0;  // m/cycle assumed for teammates' interc
 constexpr double kBackUp_m = 6.0;
 constexpr double kOpenHysteresis = 1.3;  // a new get-open point must be this much less congested       // keepers back up (negative dash) to points this close behind
 
+Vec2 region_half(const WorldModel& wm) {
+  const Region r = region_from(wm);
+  return {r.length_m / 2.0, r.width_m / 2.0};
+}
+
 }  // namespace
 
 Keeper::Keeper(int keepers, int takers, std::unique_ptr<Policy> policy, double min_conf)
@@ -42,7 +47,7 @@ CycleCommands Keeper::act(const WorldModel& wm, std::mt19937_64& rng) {
     c.body = without_ball(wm);
   }
   // With all-round vision the neck changes nothing (and every neck turn is one more estimate to keep right).
-  if (wm.server_params().visible_angle < 360.0) c.turn_neck_deg = neck_toward(wm, region.center);
+  c.turn_neck_deg = neck_toward(wm, region.center);
   return c;
 }
 
@@ -68,7 +73,7 @@ BodyCommand Keeper::with_ball(const WorldModel& wm, std::mt19937_64& rng) {
   if (static_cast<int>(mates.size()) < keepers_ - 1 || static_cast<int>(opponents.size()) < takers_) {
     ++stats_.forced_holds;
     ++stats_.holds;
-    return hold_ball(wm, opp_pos);
+    return hold_ball(wm, opp_pos, region_half(wm));
   }
   positions_.keepers.clear();
   unums_.clear();
@@ -85,7 +90,7 @@ BodyCommand Keeper::with_ball(const WorldModel& wm, std::mt19937_64& rng) {
   const int action = std::clamp(policy_->choose(features_.values, rng), 0, keepers_ - 1);
   if (action == 0) {
     ++stats_.holds;
-    return hold_ball(wm, opp_pos);
+    return hold_ball(wm, opp_pos, region_half(wm));
   }
   ++stats_.passes;
   pass_to_unum_ = unums_[static_cast<std::size_t>(features_.keeper_order[static_cast<std::size_t>(action)])];
@@ -114,7 +119,7 @@ BodyCommand Keeper::without_ball(const WorldModel& wm) {
       break;
     }
   }
-  if (fastest) return intercept(wm, kBackUp_m);
+  if (fastest) return receive_ball(wm, kBackUp_m);
   // Get open: the pass would come from where the ball is.
   std::vector<Vec2> others = positions(mates);
   const auto opp = positions(opponents);

@@ -17,7 +17,7 @@ constexpr double kMarkDist_m = 4.0;
 CycleCommands Taker::act(const WorldModel& wm) const {
   CycleCommands c;
   const Region region = region_from(wm);
-  if (wm.server_params().visible_angle < 360.0) c.turn_neck_deg = neck_toward(wm, region.center);
+  c.turn_neck_deg = neck_toward(wm, region.center);
   const auto& ball = wm.ball();
   if (!ball.known() || ball.pos_conf < 0.1) {
     c.body = BodyCommand::turn(60.0);

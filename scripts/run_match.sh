@@ -28,7 +28,7 @@ trap cleanup EXIT
 
 port=$(ka_free_port)
 # shellcheck disable=SC2046
-"$bin/minisim" $(ka_classic_server_args "$port" "$work") --max-episodes "$episodes" --seed "$seed" \
+"$bin/minisim" $(ka_classic_server_args "$port" "$work") server::keepaway_start=1 --max-episodes "$episodes" --seed "$seed" \
   >"$work/minisim.log" 2>&1 &
 server=$!
 pids+=("$server")

@@ -30,7 +30,7 @@ EvaluatorSettings evaluator_settings_from_json(const nlohmann::json& j) {
   try {
     EvaluatorSettings s;
     s.kind = j.at("kind").get<std::string>();
-    if (s.kind != "process" && s.kind != "fake") throw std::invalid_argument("unknown evaluator \"" + s.kind + "\"");
+    if (s.kind != "process" && s.kind != "fake" && s.kind != "inprocess") throw std::invalid_argument("unknown evaluator \"" + s.kind + "\"");
     ProcessEvaluatorOptions& p = s.process;
     p.server_cmd = j.at("server_cmd").get<std::vector<std::string>>();
     p.player_cmd = j.at("player_cmd").get<std::vector<std::string>>();

@@ -11,6 +11,7 @@
 #include <spdlog/sinks/stdout_color_sinks.h>
 #include <spdlog/spdlog.h>
 
+#include "trainer/inprocess/in_process_evaluator.hpp"
 #include "trainer/run_files.hpp"
 #include "trainer/training_run.hpp"
 
@@ -42,6 +43,7 @@ std::string sibling_program(const std::string& name) {
 int main(int argc, char** argv) {
   trainer::GaConfig ga;
   trainer::EvaluatorSettings ev;
+  ev.kind = "inprocess";  // the default for training: matches in this process (issue 6)
   std::string out_dir;
   std::string resume_dir;
   std::string server_cmd;
@@ -88,7 +90,8 @@ int main(int argc, char** argv) {
   app.add_option("--takers", ga.layout.takers, "takers (t)")->capture_default_str();
   app.add_option("--hidden", ga.layout.hidden_sizes, "hidden layer widths (none: a linear network)");
   app.add_flag("--biases", ga.layout.biases, "evolve biases too (default: weights only, 117 genes for 3v2)");
-  app.add_option("--evaluator", ev.kind, "process (matches as processes) or fake (a function of the genes, for tests)")
+  app.add_option("--evaluator", ev.kind, "inprocess (matches in this process, deterministic), process (matches as processes) or fake (a function of "
+                 "the genes, for tests)")
       ->capture_default_str();
   app.add_option("--server-cmd", server_cmd, "server program and leading arguments (default: minisim beside trainer)");
   app.add_option("--player-cmd", player_cmd, "player program and leading arguments (default: keepaway_player)");
@@ -130,8 +133,8 @@ int main(int argc, char** argv) {
     }
     if (jobs < 1 || jobs > 256) throw CLI::ValidationError("--jobs " + std::to_string(jobs) + " is out of range (1..256)");
     if (stop_after < -1) throw CLI::ValidationError("--stop-after-generation must be >= 0");
-    if (ev.kind != "process" && ev.kind != "fake") {
-      throw CLI::ValidationError("--evaluator " + ev.kind + " is not known (allowed: process, fake)");
+    if (ev.kind != "inprocess" && ev.kind != "process" && ev.kind != "fake") {
+      throw CLI::ValidationError("--evaluator " + ev.kind + " is not known (allowed: inprocess, process, fake)");
     }
     std::string command;
     for (int i = 0; i < argc; ++i) command += (i ? " " : "") + std::string(argv[i]);
@@ -162,6 +165,16 @@ int main(int argc, char** argv) {
       spec.command = command;
     }
     spec.evaluator.process.jobs = jobs;
+    if (spec.evaluator.kind == "inprocess") {
+      spec.evaluator_factory = [](const trainer::EvaluatorSettings& s, const trainer::GenomeLayout& layout,
+                                  std::shared_ptr<spdlog::logger> logger) -> std::unique_ptr<trainer::Evaluator> {
+        trainer::inprocess::InProcessEvaluatorOptions o;
+        o.layout = layout;
+        o.jobs = s.process.jobs;
+        o.server_args = s.process.server_args;
+        return std::make_unique<trainer::inprocess::InProcessEvaluator>(o, std::move(logger));
+      };
+    }
     spec.plot_script = plot_script;
     spec.stop_after_generation = stop_after;
 

@@ -6,6 +6,7 @@
 
 #include <algorithm>
 #include <atomic>
+#include <cstdio>
 #include <chrono>
 #include <fstream>
 #include <mutex>
@@ -253,7 +254,9 @@ ProcessEvaluator::Attempt ProcessEvaluator::run_attempt_(const EvalRequest& requ
       return fail(ended + " after " + std::to_string(episodes.size()) + " of " + std::to_string(n) + " episodes");
     }
     if (Clock::now() >= deadline) {
-      return fail("timed out after " + std::to_string(timeout_s) + " s with " + std::to_string(episodes.size()) +
+      char secs[32];
+      std::snprintf(secs, sizeof secs, "%.1f", timeout_s);
+      return fail(std::string("timed out after ") + secs + " s with " + std::to_string(episodes.size()) +
                   " of " + std::to_string(n) + " episodes");
     }
     std::this_thread::sleep_for(kPoll);

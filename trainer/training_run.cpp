@@ -145,7 +145,9 @@ void TrainingRun::finish_(const GaState& state) {
 }
 
 bool TrainingRun::run(GaState& state) {
-  const std::unique_ptr<Evaluator> evaluator = make_evaluator(spec_.evaluator, spec_.ga.layout, log_);
+  const std::unique_ptr<Evaluator> evaluator = spec_.evaluator_factory
+                                                   ? spec_.evaluator_factory(spec_.evaluator, spec_.ga.layout, log_)
+                                                   : make_evaluator(spec_.evaluator, spec_.ga.layout, log_);
   ThreePhaseGa ga(spec_.ga, *evaluator, log_);
   log_->info("run {}: seed {}, evaluator {}, phase {}, generation {}", spec_.dir.string(), spec_.ga.seed,
              evaluator->name(), phase_name(state.phase), state.generation);

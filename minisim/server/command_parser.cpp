@@ -17,8 +17,11 @@ constexpr std::string_view kUnknown = "(error unknown_command)";
 /// Arguments of one command: the nodes after its head.
 class Args {
  public:
+  /// The arguments of `list` (everything after its head); none for an empty list or an atom.
   Args(const SDocument& doc, const SNode& list) : doc_(doc) {
-    for (const SNode* n = doc.next(*doc.first_child(list)); n != nullptr; n = doc.next(*n)) nodes_.push_back(n);
+    const SNode* head = list.is_list() ? doc.first_child(list) : nullptr;
+    if (head == nullptr) return;
+    for (const SNode* n = doc.next(*head); n != nullptr; n = doc.next(*n)) nodes_.push_back(n);
   }
   std::size_t size() const { return nodes_.size(); }
   const SNode& at(std::size_t i) const { return *nodes_[i]; }

@@ -1,4 +1,4 @@
-// Self-localisation: line-based head direction, flag-based position, two refinement passes of head and position.
+// Self-localisation: the head reading of the closest line, then a weighted Procrustes fit to the identified flags.
 #include "rcss_client/world/localisation.hpp"
 
 #include <array>

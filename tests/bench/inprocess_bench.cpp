@@ -42,7 +42,7 @@ void report(benchmark::State& state, double episodes) {
   state.counters["episodes_per_s"] = benchmark::Counter(episodes, benchmark::Counter::kIsRate);
   state.counters["s_per_episode"] = benchmark::Counter(episodes, benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
   state.counters["thesis_run_h"] =
-      benchmark::Counter(episodes / (kThesisEpisodes * 3600.0), benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
+      benchmark::Counter(episodes * 3600.0 / kThesisEpisodes, benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
 }
 
 // Episodes/s of InProcessEvaluator with `jobs` threads: a batch of 2 x jobs evaluations of 10 episodes each.
@@ -72,8 +72,6 @@ void BM_ProcessEvaluator(benchmark::State& state) {
   o.server_cmd = {bin + "/minisim"};
   o.player_cmd = {bin + "/keepaway_player"};
   o.jobs = jobs;
-  // keepaway_start -1 waits for a trainer's (start), which the process evaluator does not send: start at once.
-  o.server_args = {"server::keepaway_start=0"};
   o.work_dir = std::filesystem::temp_directory_path() / ("ka_bench_proc_" + std::to_string(::getpid()));
   const GenomeLayout layout;
   o.write_policy = [layout](const Genome& g, const std::filesystem::path& p) { write_genome_policy(layout, g, p); };

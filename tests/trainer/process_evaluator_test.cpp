@@ -40,7 +40,7 @@ class ProcessEvaluatorTest : public ::testing::Test {
     o.connect_wait = ConnectWait::kGap;
     o.kickoff = Kickoff::kServer;
     o.launch_gap_ms = 0;
-    o.match_timeout_s = 2.0;
+    o.match_timeout_s = 30.0;  // the hang tests set their own short timeouts
     o.write_policy = [](const Genome&, const fs::path& p) { std::ofstream(p) << "{}\n"; };
     return o;
   }

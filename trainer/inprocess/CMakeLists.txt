@@ -8,3 +8,6 @@ add_library(keepaway_inprocess
 )
 target_link_libraries(keepaway_inprocess PUBLIC ka_options trainer_core minisim_server keepaway spdlog::spdlog
                       Threads::Threads)
+
+# The trainer executable offers --evaluator inprocess (its default).
+target_link_libraries(trainer PRIVATE keepaway_inprocess)

@@ -4,6 +4,7 @@
 #include <signal.h>
 #include <unistd.h>
 
+#include <cctype>
 #include <chrono>
 #include <filesystem>
 #include <fstream>
@@ -37,6 +38,20 @@ std::string deterministic_columns(const fs::path& csv) {
   return out;
 }
 
+/// Live processes whose command line contains `text`.
+int processes_mentioning(const std::string& text) {
+  int n = 0;
+  std::error_code ec;
+  for (const auto& entry : fs::directory_iterator("/proc", ec)) {
+    const std::string name = entry.path().filename().string();
+    if (name.empty() || !std::isdigit(static_cast<unsigned char>(name[0]))) continue;
+    const std::string cmdline = slurp(entry.path() / "cmdline");
+    const std::string status = slurp(entry.path() / "status");
+    if (cmdline.find(text) != std::string::npos && status.find("State:\tZ") == std::string::npos) ++n;
+  }
+  return n;
+}
+
 class TrainerCli : public ::testing::Test {
  protected:
   void SetUp() override {
@@ -64,11 +79,11 @@ class TrainerCli : public ::testing::Test {
   /// A short run on the fake server: population 6, 2 generations (or `small`: population 2, 1 generation).
   std::vector<std::string> fake_server_run(const fs::path& out, const std::string& mode,
                                            const std::string& delay = "0", bool small = false) const {
-    return {"--out", out.string(), "--seed", "3", "--population", small ? "2" : "6", "--generations",
+    return {"--out", out.string(), "--evaluator", "process", "--seed", "3", "--population", small ? "2" : "6", "--generations",
             small ? "1" : "2", "--nb", "2", "--nd", "1", "--na", "2", "--best-list", small ? "1" : "2", "--jobs",
             "2", "--server-cmd", kFakes + "/fake_server.sh --mode " + mode + " --delay " + delay, "--player-cmd",
             kFakes + "/fake_player.sh", "--connect-wait", "gap", "--kickoff", "server", "--launch-gap-ms", "0",
-            "--match-timeout", small ? "1" : "2", "--plot-script", KA_PLOT_SCRIPT};
+            "--match-timeout", mode.find("hang") != std::string::npos ? "1" : "30", "--plot-script", KA_PLOT_SCRIPT};
   }
   fs::path root_;
 };
@@ -116,7 +131,7 @@ TEST_F(TrainerCli, EndToEndOnMinisim) {
   GTEST_SKIP() << "minisim and keepaway_player are not built";
 #else
   const fs::path out = root_ / "run";
-  ASSERT_EQ(run({"--out", out.string(), "--seed", "4", "--population", "6", "--generations", "2", "--nb", "2",
+  ASSERT_EQ(run({"--out", out.string(), "--evaluator", "process", "--seed", "4", "--population", "6", "--generations", "2", "--nb", "2",
                  "--nd", "1", "--na", "2", "--best-list", "2", "--jobs", "2", "--match-timeout", "60",
                  "--plot-script", KA_PLOT_SCRIPT}),
             0)
@@ -168,9 +183,15 @@ TEST_F(TrainerCli, KilledDuringARunResumesToTheSameResult) {
       if (!j.is_discarded() && j.contains("state")) generation = j["state"]["generation"].get<int>();
     }
     ASSERT_GE(generation, 1) << slurp(root_ / "killed.out");
-    ::kill(-p.pid(), SIGKILL);  // the trainer and any match it is running
+    ::kill(p.pid(), SIGKILL);  // only the trainer: its matches must die with it (PR_SET_PDEATHSIG)
     p.stop();
   }
+  int orphans = 1;
+  for (int tries = 0; tries < 200 && orphans > 0; ++tries) {
+    std::this_thread::sleep_for(std::chrono::milliseconds(10));
+    orphans = processes_mentioning((killed / "matches").string());
+  }
+  EXPECT_EQ(orphans, 0) << "match processes outlived the killed trainer";
   ASSERT_EQ(run({"--resume", killed.string()}, "resume"), 0) << output("resume");
   EXPECT_EQ(deterministic_columns(full / "generations.csv"), deterministic_columns(killed / "generations.csv"));
   EXPECT_EQ(nlohmann::json::parse(slurp(full / "result.json")).at("best_fitness"),

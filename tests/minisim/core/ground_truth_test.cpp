@@ -5,7 +5,6 @@
 #include <cstdlib>
 #include <fstream>
 #include <map>
-#include <regex>
 #include <set>
 #include <sstream>
 
@@ -31,22 +30,19 @@ std::map<int, Global> read_globals() {
   std::map<int, Global> out;
   std::ifstream in(kDir + "gt_v15_trainer.txt");
   std::string line;
-  const std::regex ball_re(R"re(\(\(b\) ([-\d.e]+) ([-\d.e]+) ([-\d.e]+) ([-\d.e]+)\))re");
-  const std::regex player_re(R"re(\(\(p "(\w+)" (\d+)\) ([-\d.e]+) ([-\d.e]+) ([-\d.e]+) ([-\d.e]+) ([-\d.e]+) ([-\d.e]+))re");
   while (std::getline(in, line)) {
     if (line.rfind("(see_global ", 0) != 0) continue;
     const int t = std::stoi(line.substr(12));
     Global g;
-    std::smatch m;
-    if (std::regex_search(line, m, ball_re)) {
-      g.ball = {std::stod(m[1]), std::stod(m[2])};
-      g.ball_vel = {std::stod(m[3]), std::stod(m[4])};
-    }
-    for (auto it = std::sregex_iterator(line.begin(), line.end(), player_re); it != std::sregex_iterator(); ++it) {
-      const auto& pm = *it;
-      GlobalPlayer p{{std::stod(pm[3]), std::stod(pm[4])}, {std::stod(pm[5]), std::stod(pm[6])}, std::stod(pm[7]),
-                     std::stod(pm[8])};
-      g.players[{pm[1] == "Keepers" ? 0 : 1, std::stoi(pm[2])}] = p;
+    if (const auto b = line.find("((b) "); b != std::string::npos)
+      std::sscanf(line.c_str() + b, "((b) %lf %lf %lf %lf)", &g.ball.x, &g.ball.y, &g.ball_vel.x, &g.ball_vel.y);
+    for (std::size_t at = line.find("((p \""); at != std::string::npos; at = line.find("((p \"", at + 1)) {
+      char team[32] = {};
+      int unum = 0;
+      GlobalPlayer p;
+      if (std::sscanf(line.c_str() + at, "((p \"%31[^\"]\" %d) %lf %lf %lf %lf %lf %lf", team, &unum, &p.pos.x, &p.pos.y,
+                      &p.vel.x, &p.vel.y, &p.body, &p.neck) == 8)
+        g.players[{std::string(team) == "Keepers" ? 0 : 1, unum}] = p;
     }
     out[t] = g;  // the last see_global of a cycle wins
   }
@@ -58,20 +54,21 @@ std::map<int, std::vector<PlayerCommand>> read_sent(const std::string& file) {
   std::map<int, std::vector<PlayerCommand>> out;
   std::ifstream in(kDir + file);
   std::string line;
-  const std::regex cmd_re(R"re(\((turn|dash|kick|turn_neck) ([-\d.e]+)(?: ([-\d.e]+))?\))re");
   while (std::getline(in, line)) {
     const auto tab = line.find('\t');
     if (tab == std::string::npos || line[0] == '-') continue;
     const int t = std::stoi(line.substr(0, tab));
-    const std::string c = line.substr(tab + 1);
-    std::smatch m;
-    if (!std::regex_match(c, m, cmd_re)) continue;
-    const double a = std::stod(m[2]);
-    const double b = m[3].matched ? std::stod(m[3]) : 0.0;
-    if (m[1] == "turn") out[t].push_back(cmd::Turn{a});
-    else if (m[1] == "dash") out[t].push_back(cmd::Dash{a, b});
-    else if (m[1] == "kick") out[t].push_back(cmd::Kick{a, b});
-    else out[t].push_back(cmd::TurnNeck{a});
+    const char* c = line.c_str() + tab + 1;
+    char name[16] = {};
+    double a = 0.0, b = 0.0;
+    const int n = std::sscanf(c, "(%15[a-z_] %lf %lf)", name, &a, &b);
+    if (n < 2) continue;
+    const std::string cmd_name = name;
+    if (n == 2) b = 0.0;
+    if (cmd_name == "turn") out[t].push_back(cmd::Turn{a});
+    else if (cmd_name == "dash") out[t].push_back(cmd::Dash{a, b});
+    else if (cmd_name == "kick") out[t].push_back(cmd::Kick{a, b});
+    else if (cmd_name == "turn_neck") out[t].push_back(cmd::TurnNeck{a});
   }
   return out;
 }
@@ -81,10 +78,12 @@ std::map<int, double> read_stamina() {
   std::map<int, double> out;
   std::ifstream in(kDir + "gt_v15_keeper1.txt");
   std::string line;
-  const std::regex re(R"re(^\(sense_body (\d+) .*?\(stamina ([-\d.e]+) )re");
-  std::smatch m;
-  while (std::getline(in, line))
-    if (std::regex_search(line, m, re)) out[std::stoi(m[1])] = std::stod(m[2]);
+  while (std::getline(in, line)) {
+    if (line.rfind("(sense_body ", 0) != 0) continue;
+    const auto at = line.find("(stamina ");
+    if (at == std::string::npos) continue;
+    out[std::stoi(line.substr(12))] = std::stod(line.substr(at + 9));
+  }
   return out;
 }
 

@@ -138,3 +138,19 @@ TEST(CommandParser, InitRequests) {
 }
 
 }  // namespace
+
+namespace {
+
+TEST(CommandParser, EmptyNestedListsAreRefused) {
+  // found by fuzz_minisim_commands: (move () ...) dereferenced the head of an empty list
+  for (const char* text : {"(move () 1 2)", "(move (()) 1 2)", "(ear ())", "(clang ())", "(move ((ball)) 1 2)"}) {
+    for (auto kind : {ClientKind::kPlayer, ClientKind::kTrainer, ClientKind::kOnlineCoach}) {
+      auto r = parse(kind, text);
+      EXPECT_TRUE(r.commands.empty()) << text;
+      EXPECT_EQ(r.faults, 1) << text;
+    }
+  }
+  EXPECT_EQ(parse(ClientKind::kPlayer, "(say ())").faults, 1);
+}
+
+}  // namespace

@@ -84,15 +84,31 @@ TEST(KeepawayEnv, ContractErrors) {
 
 TEST(KeepawayEnv, TruncatesAtTheCycleCap) {
   EnvOptions o;
-  o.max_episode_cycles = 15;
+  o.max_episode_cycles = 12;
   KeepawayEnv env(o);
-  env.reset(6);
-  StepResult r;
-  int steps = 0;
-  do r = env.step(0);
-  while (!r.terminated && !r.truncated && ++steps < 1000);
-  EXPECT_TRUE(r.truncated || r.terminated);
-  EXPECT_LE(env.decision_cycle(), -1);
+  int truncated = 0, terminated = 0;
+  for (std::uint64_t seed = 1; seed <= 6; ++seed) {
+    env.reset(seed);
+    const int first = env.decision_cycle();
+    StepResult r;
+    double elapsed_s = 0;
+    int steps = 0;
+    do {
+      r = env.step(0);
+      elapsed_s += r.reward;
+    } while (!r.terminated && !r.truncated && ++steps < 1000);
+    ASSERT_TRUE(r.terminated || r.truncated);
+    EXPECT_FALSE(r.terminated && r.truncated);
+    EXPECT_EQ(env.decision_cycle(), -1);
+    EXPECT_GT(first, 0);
+    if (r.truncated) {
+      ++truncated;
+      EXPECT_LE(elapsed_s, 1.2 + 1e-9);  // never past the cap (12 cycles of 0.1 s from the episode's start)
+    } else {
+      ++terminated;
+    }
+  }
+  EXPECT_GT(truncated, 0);
 }
 
 }  // namespace
