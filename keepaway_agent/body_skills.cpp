@@ -2,6 +2,7 @@
 #include "keepaway_agent/body_skills.hpp"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 
 #include "rcss_client/world/physics.hpp"
@@ -18,12 +19,8 @@ constexpr double kHoldDist_m = 0.875;   // player_size + ball_size + 0.7 x kicka
 constexpr double kHoldTakerRadius_m = 5.0;
 constexpr double kHoldEdgeMargin_m = 1.5;  // hold points closer than this to the region's edge are avoided
 constexpr double kBrakeSpeed = 0.25;       // m/cycle above which a big turn is preceded by a braking dash
-constexpr double kInterceptReach = 0.75;   // fraction of the kickable distance counted as "in reach" next cycle
 constexpr double kInterceptShort_m = 0.5;  // run to this far short of the meeting point
-constexpr double kReceiveControl_m = 0.4;  // a receiver wants the ball's path this close to its body
-constexpr int kReceiveLook = 3;            // cycles ahead checked for the ball passing close without a dash
-constexpr double kReceiveMinSpeed = 0.6;   // m/cycle: slower balls are intercepted the usual way
-constexpr int kReceiveHorizon = 40;        // cycles of ball path searched for a meeting point
+constexpr double kInterceptReach = 0.75;   // fraction of the kickable distance counted as "in reach" next cycle
 
 Vec2 self_next(const WorldModel& wm) { return wm.self().pos + wm.self().vel; }
 
@@ -88,16 +85,26 @@ int cycles_to_ball(const WorldModel& wm, Vec2 pos, double speed, int lag_cycles,
 
 Vec2 self_intercept_point(const WorldModel& wm, int* cycles) {
   const auto& self = wm.self();
-  const double speed = std::min(wm.self_type().player_speed_max, 1.0);
+  const auto& type = wm.self_type();
   const double reach = wm.kickable_distance() * 0.9;
   constexpr int kHorizon = 60;
+  // Distance covered by n full dashes from rest on top of the drift (rcssserver: accelerate, cap, move, decay).
+  std::array<double, kHorizon + 1> covered{};
+  const double accel = std::min(wm.server_params().maxpower * type.dash_power_rate * std::max(self.effort, 1e-3),
+                                wm.server_params().player_accel_max);
+  double u = 0.0;
+  for (int n = 1; n <= kHorizon; ++n) {
+    u = std::min(u + accel, type.player_speed_max);
+    covered[static_cast<std::size_t>(n)] = covered[static_cast<std::size_t>(n - 1)] + u;
+    u *= type.player_decay;
+  }
   for (int t = 0; t < kHorizon; ++t) {
     const Vec2 b = wm.ball_pos_after(t);
     const Vec2 from = wm.self_pos_after(t);
     const double need = from.dist(b) - reach;
     const double off = angle_diff_deg((b - self.pos).dir_deg(), self.body_deg);
     const int lag = off > 10.0 ? 1 : 0;
-    if (need <= 0.0 || (t > lag && need <= speed * (t - lag))) {
+    if (need <= 0.0 || (t > lag && need <= covered[static_cast<std::size_t>(t - lag)])) {
       if (cycles) *cycles = t;
       return b;
     }
@@ -116,35 +123,6 @@ BodyCommand intercept(const WorldModel& wm, double back_up_within_m) {
   if (back.norm() > kInterceptShort_m) p += back * (kInterceptShort_m / back.norm());  // stop short, ball in reach
   BodyCommand c = go_to_point(wm, p, 0.0, 10.0, back_up_within_m);
   if (c.kind == BodyCommand::Kind::kNone) c = turn_to_point(wm, wm.ball().pos, 5.0);
-  return c;
-}
-
-BodyCommand receive_ball(const WorldModel& wm, double back_up_within_m) {
-  const auto& self = wm.self();
-  // A slow ball is simply run down (stopping short of it, so as not to knock it away).
-  if (wm.ball().vel.norm() < kReceiveMinSpeed) return intercept(wm, back_up_within_m);
-  const double rate = wm.self_type().dash_power_rate * std::max(self.effort, 1e-3) * wm.server_params().maxpower;
-  const double top = std::min(wm.self_type().player_speed_max, rate / (1.0 - wm.self_type().player_decay));
-  // Already on the path: the ball passes within the control radius of where self drifts to in the next cycles.
-  for (int t = 1; t <= kReceiveLook; ++t) {
-    if (wm.self_pos_after(t).dist(wm.ball_pos_after(t)) < kReceiveControl_m) return turn_to_point(wm, wm.ball().pos, 10.0);
-  }
-  Vec2 target = wm.ball_pos_after(kReceiveHorizon);
-  for (int t = 1; t <= kReceiveHorizon; ++t) {
-    const Vec2 b = wm.ball_pos_after(t);
-    const double off = angle_diff_deg((b - self.pos).dir_deg(), self.body_deg);
-    const int run = t - (off > 15.0 ? 1 : 0);
-    // Distance covered in n dashes from rest: the first costs about 0.65 m of a cycle at top speed.
-    const double covered = run <= 0 ? 0.0 : std::max(rate * run * 0.9, top * run - 0.65 * top);
-    if (self.pos.dist(b) - kReceiveControl_m <= covered) {
-      target = b;
-      break;
-    }
-  }
-  const double dist = self.pos.dist(target);
-  const double tolerance = std::max(8.0, std::atan2(0.3, std::max(dist, 1e-3)) * 180.0 / 3.14159265358979);
-  BodyCommand c = go_to_point(wm, target, 0.3, tolerance, back_up_within_m);
-  if (c.kind == BodyCommand::Kind::kNone) c = turn_to_point(wm, wm.ball().pos, 10.0);
   return c;
 }
 
@@ -170,7 +148,7 @@ BodyCommand hold_ball(const WorldModel& wm, std::span<const Vec2> opponents, Vec
   const Vec2* closest = nullptr;
   double best = kHoldTakerRadius_m;
   for (const Vec2& o : opponents) {
-    const double d = o.dist(wm.self().pos);
+    const double d = o.dist(wm.ball().pos);  // the opponent closest to the ball, as the classic players measure it
     if (d < best) {
       best = d;
       closest = &o;
@@ -178,9 +156,14 @@ BodyCommand hold_ball(const WorldModel& wm, std::span<const Vec2> opponents, Vec
   }
   double dir = wm.self().body_deg;
   if (closest != nullptr) {
-    // Away from the taker, turned 45 degrees toward the side the body already faces (the classic players' hold).
+    // Away from the taker, turned 45 degrees to the side the taker is not heading for (the classic players' hold);
+    // with the taker's body unknown, toward the side the own body already faces.
     const double away = (wm.self().pos - *closest).dir_deg();
-    const double side = normalize_deg(wm.self().body_deg - away) >= 0.0 ? 45.0 : -45.0;
+    double side = normalize_deg(wm.self().body_deg - away) >= 0.0 ? 45.0 : -45.0;
+    const rcss::client::PlayerState* seen = nullptr;
+    for (const auto* p : wm.opponents())
+      if (p->body_known && (seen == nullptr || p->pos.dist(*closest) < seen->pos.dist(*closest))) seen = p;
+    if (seen != nullptr && seen->pos.dist(*closest) < 0.5) side = normalize_deg(seen->body_deg - away) > 0.0 ? -45.0 : 45.0;
     dir = normalize_deg(away + side);
     if (region_half_m.x > 0.0 && region_half_m.y > 0.0) {
       // Distance to the region's edge of a hold point; near the edge take the other side (or straight away).

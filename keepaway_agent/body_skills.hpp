@@ -26,9 +26,6 @@ int cycles_to_ball(const WorldModel& wm, Vec2 pos, double speed_m_per_cycle, int
 Vec2 self_intercept_point(const WorldModel& wm, int* cycles = nullptr);
 /// Runs to where self first meets the ball (backing up to points within `back_up_within_m` behind).
 BodyCommand intercept(const WorldModel& wm, double back_up_within_m = 0.0);
-/// A keeper receiving a pass: runs onto the ball's predicted path at the first point it can reach in time, so the
-/// ball passes within about 0.4 m of the body (or hits it), and waits there facing the ball.
-BodyCommand receive_ball(const WorldModel& wm, double back_up_within_m = 0.0);
 
 /// A kick giving the ball velocity `vel` (m/cycle) after the kick, at most maxpower; `reached` tells if it was possible.
 BodyCommand kick_to_velocity(const WorldModel& wm, Vec2 vel, bool* reached = nullptr);

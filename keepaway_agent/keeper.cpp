@@ -46,7 +46,7 @@ CycleCommands Keeper::act(const WorldModel& wm, std::mt19937_64& rng) {
     if (pass_to_unum_ != 0) pass_to_unum_ = 0;  // the pass has left
     c.body = without_ball(wm);
   }
-  // With all-round vision the neck changes nothing (and every neck turn is one more estimate to keep right).
+  // Neck toward the region's centre, as the classic players do (the world model keeps body and neck apart).
   c.turn_neck_deg = neck_toward(wm, region.center);
   return c;
 }
@@ -119,7 +119,7 @@ BodyCommand Keeper::without_ball(const WorldModel& wm) {
       break;
     }
   }
-  if (fastest) return receive_ball(wm, kBackUp_m);
+  if (fastest) return intercept(wm, kBackUp_m);
   // Get open: the pass would come from where the ball is.
   std::vector<Vec2> others = positions(mates);
   const auto opp = positions(opponents);
