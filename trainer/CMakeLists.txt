@@ -1,6 +1,7 @@
 # trainer_core (genome, GA, schedule, evaluators) and the trainer executable.
 add_library(trainer_core
   best_list.cpp
+  classic_setup.cpp
   coach_start.cpp
   evaluator_factory.cpp
   fake_evaluator.cpp
@@ -9,6 +10,7 @@ add_library(trainer_core
   genome.cpp
   kwy_log.cpp
   operators.cpp
+  parallel_requests.cpp
   policy_export.cpp
   population.cpp
   process_evaluator.cpp

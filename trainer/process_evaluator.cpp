@@ -5,7 +5,6 @@
 #include <unistd.h>
 
 #include <algorithm>
-#include <atomic>
 #include <cstdio>
 #include <chrono>
 #include <fstream>
@@ -14,8 +13,10 @@
 #include <stdexcept>
 #include <thread>
 
+#include "trainer/classic_setup.hpp"
 #include "trainer/coach_start.hpp"
 #include "trainer/kwy_log.hpp"
+#include "trainer/parallel_requests.hpp"
 #include "trainer/random_streams.hpp"
 #include "trainer/subprocess.hpp"
 
@@ -106,29 +107,18 @@ std::vector<std::string> ProcessEvaluator::server_command(const EvalRequest& req
                                                           const fs::path& log_dir) const {
   const std::uint64_t seed = derive_seed(request.seed, "server") & 0x7fffffffULL;
   std::vector<std::string> argv = options_.server_cmd;
-  const std::vector<std::string> classic = {
+  std::vector<std::string> classic = {
       "server::port=" + std::to_string(ports.at(0)),
       "server::coach_port=" + std::to_string(ports.at(1)),
       "server::olcoach_port=" + std::to_string(ports.at(2)),
-      "server::synch_mode=true",
-      "server::keepaway=true",
-      "server::keepaway_start=-1",
-      "server::half_time=-1",
-      "server::use_offside=false",
-      "server::forbid_kick_off_offside=false",
-      "server::stamina_inc_max=3500",
-      "server::synch_offset=80",
-      "server::visible_angle=360",
-      "server::drop_ball_time=0",
-      "server::keepaway_logging=true",
-      "server::keepaway_log_dir=" + log_dir.string(),
-      "server::keepaway_log_fixed=true",
-      "server::keepaway_log_dated=false",
-      std::string("server::keepaway_log_fixed_name=") + kLogName,
-      "server::game_logging=false",
-      "server::text_logging=false",
-      "server::random_seed=" + std::to_string(seed),
   };
+  for (std::string& token : classic_keepaway_tokens()) classic.push_back(std::move(token));
+  classic.push_back("server::keepaway_logging=true");
+  classic.push_back("server::keepaway_log_dir=" + log_dir.string());
+  classic.push_back("server::keepaway_log_fixed=true");
+  classic.push_back("server::keepaway_log_dated=false");
+  classic.push_back(std::string("server::keepaway_log_fixed_name=") + kLogName);
+  classic.push_back("server::random_seed=" + std::to_string(seed));
   argv.insert(argv.end(), classic.begin(), classic.end());
   argv.insert(argv.end(), options_.server_args.begin(), options_.server_args.end());
   if (options_.minisim_flags) {
@@ -292,32 +282,12 @@ EvalResult ProcessEvaluator::run_match_(const EvalRequest& request) const {
 
 std::vector<EvalResult> ProcessEvaluator::evaluate(std::span<const EvalRequest> requests) {
   std::vector<EvalResult> results(requests.size());
-  std::vector<std::string> errors(requests.size());
-  std::atomic<std::size_t> next{0};
-  std::atomic<bool> abort{false};
-  const auto worker = [&] {
-    while (!abort.load()) {
-      const std::size_t i = next.fetch_add(1);
-      if (i >= requests.size()) return;
-      try {
-        if (requests[i].genome == nullptr || requests[i].episodes < 1) {
-          throw EvaluationError("bad evaluation request " + requests[i].label);
-        }
-        results[i] = run_match_(requests[i]);
-      } catch (const std::exception& e) {
-        errors[i] = e.what();
-        abort.store(true);
-      }
+  run_requests_in_parallel(requests.size(), options_.jobs, [&](std::size_t i) {
+    if (requests[i].genome == nullptr || requests[i].episodes < 1) {
+      throw EvaluationError("bad evaluation request " + requests[i].label);
     }
-  };
-  const auto threads = std::min<std::size_t>(static_cast<std::size_t>(options_.jobs), requests.size());
-  std::vector<std::thread> pool;
-  for (std::size_t t = 1; t < threads; ++t) pool.emplace_back(worker);
-  worker();
-  for (auto& t : pool) t.join();
-  for (const std::string& e : errors) {
-    if (!e.empty()) throw EvaluationError(e);
-  }
+    results[i] = run_match_(requests[i]);
+  });
   return results;
 }
 

@@ -48,17 +48,18 @@ std::optional<DecodeError> SParser::parse(std::string_view text, SDocument& doc)
   open_.clear();
   last_.clear();
   doc.nodes_.push_back(SNode{SNode::Kind::kList, 0, text, SNode::kNone, SNode::kNone, 0});
-  open_.push_back(0);
-  last_.push_back(SNode::kNone);
+  // The innermost open list and its last child live in locals; open_ / last_ hold the enclosing lists' pairs.
+  std::uint32_t parent = 0;
+  std::uint32_t last = SNode::kNone;
 
-  auto append = [&](SNode n) -> std::uint32_t {
+  auto append = [&](SNode::Kind kind, std::size_t at, std::string_view node_text) -> std::uint32_t {
     const auto idx = static_cast<std::uint32_t>(doc.nodes_.size());
-    doc.nodes_.push_back(n);
-    const std::uint32_t parent = open_.back();
-    if (last_.back() == SNode::kNone) doc.nodes_[parent].first_child = idx;
-    else doc.nodes_[last_.back()].next = idx;
-    last_.back() = idx;
-    ++doc.nodes_[parent].child_count;
+    doc.nodes_.push_back(SNode{kind, static_cast<std::uint32_t>(at), node_text, SNode::kNone, SNode::kNone, 0});
+    SNode* nodes = doc.nodes_.data();
+    if (last == SNode::kNone) nodes[parent].first_child = idx;
+    else nodes[last].next = idx;
+    last = idx;
+    ++nodes[parent].child_count;
     return idx;
   };
 
@@ -69,16 +70,20 @@ std::optional<DecodeError> SParser::parse(std::string_view text, SDocument& doc)
     if (is_space(c)) {
       ++i;
     } else if (c == '(') {
-      if (static_cast<int>(open_.size()) > kMaxDepth)
+      if (static_cast<int>(open_.size()) + 1 > kMaxDepth)
         return make_error(ErrorKind::kTooDeep, text, i, "nesting deeper than " + std::to_string(kMaxDepth));
-      const auto idx = append(SNode{SNode::Kind::kList, static_cast<std::uint32_t>(i), {}, SNode::kNone, SNode::kNone, 0});
-      open_.push_back(idx);
-      last_.push_back(SNode::kNone);
+      const auto idx = append(SNode::Kind::kList, i, {});
+      open_.push_back(parent);
+      last_.push_back(last);
+      parent = idx;
+      last = SNode::kNone;
       ++i;
     } else if (c == ')') {
-      if (open_.size() == 1) return make_error(ErrorKind::kUnexpectedClose, text, i, "')' with no '(' open");
-      SNode& list = doc.nodes_[open_.back()];
+      if (open_.empty()) return make_error(ErrorKind::kUnexpectedClose, text, i, "')' with no '(' open");
+      SNode& list = doc.nodes_[parent];
       list.text = text.substr(list.offset, i + 1 - list.offset);
+      parent = open_.back();
+      last = last_.back();
       open_.pop_back();
       last_.pop_back();
       ++i;
@@ -86,22 +91,20 @@ std::optional<DecodeError> SParser::parse(std::string_view text, SDocument& doc)
       const std::size_t close = text.find('"', i + 1);
       if (close == std::string_view::npos)
         return make_error(ErrorKind::kUnterminatedString, text, i, "'\"' never closed");
-      append(SNode{SNode::Kind::kString, static_cast<std::uint32_t>(i), text.substr(i + 1, close - i - 1), SNode::kNone,
-                   SNode::kNone, 0});
+      append(SNode::Kind::kString, i, text.substr(i + 1, close - i - 1));
       i = close + 1;
     } else {
       std::size_t j = i;
       while (j < n && !ends_atom(text[j])) ++j;
-      if (open_.size() == 1)
-        return make_error(ErrorKind::kTrailingGarbage, text, i, "text outside any expression");
-      append(SNode{SNode::Kind::kAtom, static_cast<std::uint32_t>(i), text.substr(i, j - i), SNode::kNone, SNode::kNone, 0});
+      if (open_.empty()) return make_error(ErrorKind::kTrailingGarbage, text, i, "text outside any expression");
+      append(SNode::Kind::kAtom, i, text.substr(i, j - i));
       i = j;
     }
   }
-  if (open_.size() > 1) {
-    const SNode& unclosed = doc.nodes_[open_.back()];
+  if (!open_.empty()) {
+    const SNode& unclosed = doc.nodes_[parent];
     return make_error(ErrorKind::kUnbalanced, text, unclosed.offset,
-                      std::to_string(open_.size() - 1) + " '(' not closed by the end of the message");
+                      std::to_string(open_.size()) + " '(' not closed by the end of the message");
   }
   if (doc.nodes_.front().child_count == 0) return make_error(ErrorKind::kEmpty, text, 0, "no expression");
   return std::nullopt;
@@ -113,27 +116,24 @@ namespace {
 /// form an exact integer and one division by an exact power of ten rounds correctly, as from_chars would.
 bool fast_decimal(std::string_view t, double& out) {
   static constexpr double kPow10[] = {1e0, 1e1, 1e2, 1e3, 1e4, 1e5, 1e6, 1e7, 1e8, 1e9, 1e10, 1e11, 1e12, 1e13, 1e14, 1e15};
-  std::size_t i = 0;
-  const bool negative = t[0] == '-';
-  if (negative) ++i;
+  const char* p = t.data();
+  const char* const end = p + t.size();
+  const bool negative = *p == '-';
+  if (negative) ++p;
   std::uint64_t mantissa = 0;
-  int digits = 0, frac_digits = 0;
-  bool dot = false, any = false;
-  for (; i < t.size(); ++i) {
-    const char c = t[i];
-    if (c >= '0' && c <= '9') {
-      if (mantissa != 0 || c != '0') ++digits;
-      mantissa = mantissa * 10 + static_cast<std::uint64_t>(c - '0');
-      if (dot) ++frac_digits;
-      any = true;
-      if (digits > 15) return false;
-    } else if (c == '.' && !dot) {
-      dot = true;
-    } else {
-      return false;
-    }
+  const char* const int_begin = p;
+  while (p != end && static_cast<unsigned char>(*p - '0') < 10) mantissa = mantissa * 10 + static_cast<std::uint64_t>(*p++ - '0');
+  const auto int_digits = p - int_begin;
+  std::ptrdiff_t frac_digits = 0;
+  if (p != end && *p == '.') {
+    const char* const frac_begin = ++p;
+    while (p != end && static_cast<unsigned char>(*p - '0') < 10)
+      mantissa = mantissa * 10 + static_cast<std::uint64_t>(*p++ - '0');
+    frac_digits = p - frac_begin;
   }
-  if (!any || frac_digits > 15) return false;
+  // Beyond 19 digits the mantissa could wrap; from_chars gives the same correctly rounded value for those.
+  if (p != end || int_digits + frac_digits == 0 || int_digits + frac_digits > 19 || frac_digits > 15) return false;
+  if (mantissa >= 1000000000000000ull) return false;  // more than 15 significant digits
   double v = static_cast<double>(mantissa);
   if (frac_digits > 0) v /= kPow10[frac_digits];
   out = negative ? -v : v;

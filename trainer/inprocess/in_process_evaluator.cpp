@@ -2,12 +2,11 @@
 #include "trainer/inprocess/in_process_evaluator.hpp"
 
 #include <algorithm>
-#include <atomic>
 #include <stdexcept>
-#include <thread>
 
 #include "keepaway_agent/policy.hpp"
 #include "trainer/inprocess/in_process_match.hpp"
+#include "trainer/parallel_requests.hpp"
 #include "trainer/policy_export.hpp"
 
 namespace trainer::inprocess {
@@ -52,28 +51,8 @@ EvalResult InProcessEvaluator::evaluate_one(const EvalRequest& request) const {
 
 std::vector<EvalResult> InProcessEvaluator::evaluate(std::span<const EvalRequest> requests) {
   std::vector<EvalResult> results(requests.size());
-  std::vector<std::string> errors(requests.size());
-  std::atomic<std::size_t> next{0};
-  std::atomic<bool> abort{false};
-  const auto worker = [&] {
-    while (!abort.load()) {
-      const std::size_t i = next.fetch_add(1);
-      if (i >= requests.size()) return;
-      try {
-        results[i] = evaluate_one(requests[i]);
-      } catch (const std::exception& e) {
-        errors[i] = e.what();
-        abort.store(true);
-      }
-    }
-  };
-  const auto threads = std::min<std::size_t>(static_cast<std::size_t>(options_.jobs), requests.size());
-  std::vector<std::thread> pool;
-  for (std::size_t t = 1; t < threads; ++t) pool.emplace_back(worker);
-  worker();
-  for (auto& t : pool) t.join();
-  for (const std::string& e : errors)
-    if (!e.empty()) throw EvaluationError(e);
+  run_requests_in_parallel(requests.size(), options_.jobs, [&](std::size_t i) { results[i] = evaluate_one(requests[i]); });
+  const auto threads = std::min<std::size_t>(static_cast<std::size_t>(std::max(options_.jobs, 1)), requests.size());
   if (log_) log_->debug("in-process evaluator: {} matches on {} threads", requests.size(), std::max<std::size_t>(threads, 1));
   return results;
 }

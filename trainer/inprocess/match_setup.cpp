@@ -4,6 +4,7 @@
 #include <stdexcept>
 
 #include "minisim/server/server_config.hpp"
+#include "trainer/classic_setup.hpp"
 #include "trainer/random_streams.hpp"
 
 namespace trainer::inprocess {
@@ -11,21 +12,8 @@ namespace trainer::inprocess {
 std::vector<std::string> classic_server_tokens(const MatchSetup& setup) {
   if (setup.keepers < 2 || setup.keepers > 11) throw std::invalid_argument("keepers must be in 2..11");
   if (setup.takers < 1 || setup.takers > 11) throw std::invalid_argument("takers must be in 1..11");
-  std::vector<std::string> t = {
-      "server::synch_mode=true",
-      "server::keepaway=true",
-      "server::keepaway_start=-1",
-      "server::half_time=-1",
-      "server::use_offside=false",
-      "server::forbid_kick_off_offside=false",
-      "server::stamina_inc_max=3500",
-      "server::synch_offset=80",
-      "server::visible_angle=360",
-      "server::drop_ball_time=0",
-      "server::keepaway_logging=false",
-      "server::game_logging=false",
-      "server::text_logging=false",
-  };
+  std::vector<std::string> t = classic_keepaway_tokens();
+  t.push_back("server::keepaway_logging=false");
   // Only non-default regions are passed, so a 20 x 20 match has exactly the process evaluator's tokens.
   if (setup.region_length_m != 20.0) t.push_back("server::keepaway_length=" + std::to_string(setup.region_length_m));
   if (setup.region_width_m != 20.0) t.push_back("server::keepaway_width=" + std::to_string(setup.region_width_m));
