@@ -15,12 +15,14 @@ using rcss::protocol::normalize_deg;
 
 namespace {
 
-constexpr double kHoldDist_m = 0.875;   // player_size + ball_size + 0.7 x kickable_margin
 constexpr double kHoldTakerRadius_m = 5.0;
 constexpr double kHoldEdgeMargin_m = 1.5;  // hold points closer than this to the region's edge are avoided
 constexpr double kBrakeSpeed = 0.25;       // m/cycle above which a big turn is preceded by a braking dash
 constexpr double kInterceptShort_m = 0.5;  // run to this far short of the meeting point
 constexpr double kInterceptReach = 0.75;   // fraction of the kickable distance counted as "in reach" next cycle
+constexpr double kDashReach = 0.95;        // a close interception's single dash must end this far inside the reach
+constexpr double kTurnDashReach = 0.8;
+constexpr double kChargeLane = 0.5;        // charge without turning while the target is this close to the body line     // ... and a turn followed by a dash this far
 
 Vec2 self_next(const WorldModel& wm) { return wm.self().pos + wm.self().vel; }
 
@@ -126,6 +128,58 @@ BodyCommand intercept(const WorldModel& wm, double back_up_within_m) {
   return c;
 }
 
+BodyCommand intercept_close(const WorldModel& wm) {
+  const auto& sp = wm.server_params();
+  const auto& type = wm.self_type();
+  const auto& self = wm.self();
+  const double kickable = wm.kickable_distance();
+  // Where one dash along the body line (any power, backwards included) puts me after the next step.
+  auto after_dash = [&](Vec2 pos, Vec2 vel, double body_deg, double power) {
+    physics::step_object(pos, vel, physics::dash_accel(sp, type, power, 0.0, body_deg, std::max(self.effort, 1e-3)),
+                         sp.player_accel_max, type.player_speed_max, type.player_decay);
+    return pos;
+  };
+  // The dash power that leaves the ball just in front of the body (or as close as the line allows).
+  auto power_toward = [&](Vec2 from, double body_deg, Vec2 ball) {
+    const Vec2 dir = Vec2::polar_deg(1.0, body_deg);
+    const Vec2 rel = ball - from;
+    const double along = rel.x * dir.x + rel.y * dir.y;
+    const double side = std::fabs(rel.x * dir.y - rel.y * dir.x);
+    const double front = type.player_size + sp.ball_size + type.kickable_margin / 6.0;
+    const double shift = side < front ? along - std::sqrt(front * front - side * side) : along;
+    const double rate = type.dash_power_rate * std::max(self.effort, 1e-3);
+    return std::clamp(shift / rate, sp.min_dash_power, sp.maxpower);
+  };
+  const Vec2 ball1 = wm.ball_pos_after(1);
+  const Vec2 drift1 = self.pos + self.vel;
+  const double power1 = power_toward(drift1, self.body_deg, ball1);
+  if (after_dash(self.pos, self.vel, self.body_deg, power1).dist(ball1) < kDashReach * kickable) {
+    return BodyCommand::dash(power1);
+  }
+  // A turn now toward where the ball will be, then one dash, reaching it the cycle after.
+  const Vec2 ball2 = wm.ball_pos_after(2);
+  const double want = normalize_deg((ball2 - drift1).dir_deg() - self.body_deg);
+  const double moment = physics::turn_moment_for(sp, type, want, self_speed(wm));
+  const double body2 = normalize_deg(self.body_deg + physics::turn_actual_deg(sp, type, moment, self_speed(wm)));
+  const Vec2 vel2 = self.vel * type.player_decay;
+  const double power2 = power_toward(drift1 + vel2, body2, ball2);
+  if (after_dash(drift1, vel2, body2, power2).dist(ball2) < kTurnDashReach * kickable) return BodyCommand::turn(moment);
+  return BodyCommand::none();
+}
+
+BodyCommand charge_at(const WorldModel& wm, Vec2 target) {
+  const auto& self = wm.self();
+  const Vec2 rel = target - self_next(wm);
+  const Vec2 dir = Vec2::polar_deg(1.0, self.body_deg);
+  const double along = rel.x * dir.x + rel.y * dir.y;
+  const double side = std::fabs(rel.x * dir.y - rel.y * dir.x);
+  if (along > 0.0 && side < kChargeLane * wm.kickable_distance()) {
+    const double rate = wm.self_type().dash_power_rate * std::max(self.effort, 1e-3);
+    return BodyCommand::dash(std::clamp(along / rate, 0.0, wm.server_params().maxpower));
+  }
+  return turn_to_point(wm, target, 0.0);
+}
+
 BodyCommand kick_to_velocity(const WorldModel& wm, Vec2 vel, bool* reached) {
   const auto& sp = wm.server_params();
   const auto& self = wm.self();
@@ -143,7 +197,7 @@ BodyCommand kick_to_velocity(const WorldModel& wm, Vec2 vel, bool* reached) {
   return BodyCommand::kick(power, normalize_deg(accel.dir_deg() - self.body_deg));
 }
 
-BodyCommand hold_ball(const WorldModel& wm, std::span<const Vec2> opponents, Vec2 region_half_m) {
+BodyCommand hold_ball(const WorldModel& wm, std::span<const Vec2> opponents, Vec2 region_half_m, double hold_dist_m) {
   const Vec2 me = self_next(wm);
   const Vec2* closest = nullptr;
   double best = kHoldTakerRadius_m;
@@ -168,7 +222,7 @@ BodyCommand hold_ball(const WorldModel& wm, std::span<const Vec2> opponents, Vec
     if (region_half_m.x > 0.0 && region_half_m.y > 0.0) {
       // Distance to the region's edge of a hold point; near the edge take the other side (or straight away).
       auto margin = [&](double d) {
-        const Vec2 p = me + Vec2::polar_deg(kHoldDist_m, d);
+        const Vec2 p = me + Vec2::polar_deg(hold_dist_m, d);
         return std::min(region_half_m.x - std::fabs(p.x), region_half_m.y - std::fabs(p.y));
       };
       if (margin(dir) < kHoldEdgeMargin_m) {
@@ -184,7 +238,7 @@ BodyCommand hold_ball(const WorldModel& wm, std::span<const Vec2> opponents, Vec
       return kick_to_velocity(wm, Vec2{0.0, 0.0});
     }
   }
-  const Vec2 target = me + Vec2::polar_deg(kHoldDist_m, dir);
+  const Vec2 target = me + Vec2::polar_deg(hold_dist_m, dir);
   const Vec2 vel = target - wm.ball().pos;  // the ball covers vel in the next step
   return kick_to_velocity(wm, vel);
 }

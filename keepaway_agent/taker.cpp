@@ -11,6 +11,9 @@ namespace keepaway {
 namespace {
 
 constexpr double kMarkDist_m = 4.0;
+constexpr double kChargeHolderFrom_m = 2.5;
+constexpr double kResetInward_m = 1.5;  // mean inward shift of a taker's start position after a reset
+constexpr double kHeldReach = 1.5;      // a keeper this many kickable distances from the ball still controls it  // farther than this from a held ball, run at its holder
 
 }  // namespace
 
@@ -23,18 +26,35 @@ CycleCommands Taker::act(const WorldModel& wm) const {
     c.body = BodyCommand::turn(60.0);
     return c;
   }
+  if (wm.reset_this_cycle() && !wm.seen_this_cycle()) {
+    // The referee has just moved everybody and no see has come yet: takers start in the (-L/2, +W/2) corner, moved
+    // inward by up to 3 m, and the ball rests at (-L/2 + 4, -W/2 + 4). Face it from there (velocities are zero).
+    const Vec2 half{region.length_m / 2.0, region.width_m / 2.0};
+    const Vec2 corner = region.center + Vec2{-half.x + kResetInward_m, half.y - kResetInward_m};
+    c.body = BodyCommand::turn(rcss::protocol::normalize_deg((ball.pos - corner).dir_deg() - wm.self().body_deg));
+    return c;
+  }
   const auto mates = confident_teammates(wm, min_conf_);
   const auto keepers = confident_opponents(wm, min_conf_);
   const double my_dist = wm.self().pos.dist(ball.pos);
   int closer = 0;  // takers closer to the ball than me
-  bool mate_has_ball = false;
+  double mate_dist = std::numeric_limits<double>::infinity();
   for (const auto& m : mates) {
     const double d = m.pos.dist(ball.pos);
     if (d < my_dist || (d == my_dist && m.unum < wm.self().unum)) ++closer;
-    if (d <= wm.kickable_distance()) mate_has_ball = true;
+    mate_dist = std::min(mate_dist, d);
+  }
+  double keeper_dist = std::numeric_limits<double>::infinity();
+  Vec2 holder;
+  for (const auto& k : keepers) {
+    const double d = k.pos.dist(ball.pos);
+    if (d < keeper_dist) {
+      keeper_dist = d;
+      holder = k.pos;
+    }
   }
   if (wm.ball_kickable() && closer == 0) {
-    c.body = hold_ball(wm, positions(keepers));
+    c.body = hold_ball(wm, positions(keepers), {0.0, 0.0}, kTakerHoldDist_m);
     return c;
   }
   if (mates.size() + 1 > 2 && closer >= 2 && !keepers.empty()) {
@@ -69,11 +89,19 @@ CycleCommands Taker::act(const WorldModel& wm) const {
       return c;
     }
   }
-  if (mate_has_ball) {
+  // A teammate has the ball (closest of all players and in reach): leave it to him.
+  if (mate_dist < my_dist && mate_dist < keeper_dist && mate_dist <= wm.kickable_distance()) {
     c.body = turn_to_point(wm, ball.pos, 5.0);
     return c;
   }
-  c.body = intercept(wm);
+  // A keeper controls the ball: its velocity is his last hold kick, so chase where it is, and from afar the keeper
+  // himself (the ball moves around him from cycle to cycle).
+  if (keeper_dist <= kHeldReach * wm.kickable_distance() && keeper_dist < my_dist) {
+    c.body = charge_at(wm, my_dist > kChargeHolderFrom_m ? holder : ball.pos);
+    return c;
+  }
+  c.body = intercept_close(wm);
+  if (c.body.kind == BodyCommand::Kind::kNone) c.body = intercept(wm);
   return c;
 }
 

@@ -144,6 +144,18 @@ void WorldModel::predict_step(const protocol::SenseBody* body) {
       self_.vel = pred_vel;
     }
   }
+  if (body && body->collided_ball && ball_.known()) {
+    // rcssserver pushed ball and self apart around their midpoint until they touch and reversed the ball (x -0.1):
+    // without this a ball arriving fast is believed to run on through the body.
+    const double touch = t.player_size + server_.ball_size;
+    const Vec2 mid = (ball_.pos + self_.pos) / 2.0;
+    Vec2 half = ball_.pos - self_.pos;
+    half = half.norm() > 1e-6 ? half * (0.5 * touch / half.norm()) : Vec2::polar_deg(0.5 * touch, self_.body_deg);
+    ball_.pos = mid + half;
+    self_.pos = mid - half;
+    ball_.vel *= -0.1;
+    ball_var_ += 0.01;
+  }
   self_var_ += did_dash ? 0.0008 : 0.0004;  // player_rand noise of the step, m^2
   self_.pos_conf *= options_.conf_decay;
 

@@ -2,7 +2,8 @@
 add_subdirectory(protocol)
 
 ka_add_test(rcss_client_test
-  SOURCES net/channel_test.cpp world/localisation_test.cpp world/neck_test.cpp skills/skills_test.cpp
+  SOURCES net/channel_test.cpp world/localisation_test.cpp world/neck_test.cpp world/collision_test.cpp
+          skills/skills_test.cpp
           client/player_client_test.cpp
   LIBS rcss_client)
 
