@@ -9,6 +9,7 @@ add_library(trainer_core
   ga_state.cpp
   genome.cpp
   kwy_log.cpp
+  match_seeds.cpp
   operators.cpp
   parallel_requests.cpp
   policy_export.cpp

@@ -1,12 +1,13 @@
-// CoachStart: a minimal offline-coach UDP exchange ((init (version 15)), (start)) with timeouts and resends.
+// CoachStart: a minimal offline-coach UDP exchange ((init), (eye on), (start), (eye off), (done)) with timeouts and
+// resends.
 #include "trainer/coach_start.hpp"
 
 #include <arpa/inet.h>
-#include <netinet/in.h>
 #include <poll.h>
 #include <sys/socket.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cstring>
 
@@ -15,14 +16,19 @@ namespace {
 
 using Clock = std::chrono::steady_clock;
 
-bool send_to(int fd, const sockaddr_in& to, const char* text) {
-  return ::sendto(fd, text, std::strlen(text) + 1, 0, reinterpret_cast<const sockaddr*>(&to), sizeof to) >= 0;
+constexpr int kResendMs = 300;
+
+Clock::time_point after(double seconds) {
+  return Clock::now() + std::chrono::milliseconds(static_cast<long long>(seconds * 1000));
 }
 
-/// Waits up to `ms` for a datagram starting with `prefix`; `from` gets its source.
-bool receive(int fd, const char* prefix, int ms, sockaddr_in& from) {
-  const auto until = Clock::now() + std::chrono::milliseconds(ms);
-  char buf[8192];
+bool send_to(int fd, const sockaddr_in& to, const std::string& text) {
+  return ::sendto(fd, text.c_str(), text.size() + 1, 0, reinterpret_cast<const sockaddr*>(&to), sizeof to) >= 0;
+}
+
+/// Waits until `until` for a datagram starting with `prefix` (others are skipped); `from` gets its source.
+bool receive(int fd, const std::string& prefix, Clock::time_point until, sockaddr_in& from) {
+  char buf[16384];
   while (true) {
     const auto left = std::chrono::duration_cast<std::chrono::milliseconds>(until - Clock::now()).count();
     if (left <= 0) return false;
@@ -32,7 +38,7 @@ bool receive(int fd, const char* prefix, int ms, sockaddr_in& from) {
     const ssize_t n = ::recvfrom(fd, buf, sizeof buf - 1, 0, reinterpret_cast<sockaddr*>(&from), &len);
     if (n <= 0) continue;
     buf[n] = '\0';
-    if (std::strncmp(buf, prefix, std::strlen(prefix)) == 0) return true;
+    if (std::strncmp(buf, prefix.c_str(), prefix.size()) == 0) return true;
   }
 }
 
@@ -42,35 +48,51 @@ CoachStart::~CoachStart() {
   if (fd_ >= 0) ::close(fd_);
 }
 
-bool CoachStart::start(int coach_port, double timeout_s, std::string& error) {
+bool CoachStart::connect(int coach_port, double timeout_s, std::string& error) {
   if (fd_ >= 0) ::close(fd_);
   fd_ = ::socket(AF_INET, SOCK_DGRAM, 0);
   if (fd_ < 0) {
     error = "cannot open a UDP socket";
     return false;
   }
-  sockaddr_in server{};
-  server.sin_family = AF_INET;
-  server.sin_addr.s_addr = htonl(INADDR_LOOPBACK);
-  server.sin_port = htons(static_cast<std::uint16_t>(coach_port));
-  const auto deadline = Clock::now() + std::chrono::milliseconds(static_cast<long long>(timeout_s * 1000));
-  sockaddr_in from{};
-  bool joined = false;
-  while (!joined && Clock::now() < deadline) {
-    send_to(fd_, server, "(init (version 15))");
-    joined = receive(fd_, "(init ok)", 300, from);
-  }
-  if (!joined) {
-    error = "the server did not answer the offline coach on port " + std::to_string(coach_port);
-    return false;
-  }
+  sockaddr_in listener{};
+  listener.sin_family = AF_INET;
+  listener.sin_addr.s_addr = htonl(INADDR_LOOPBACK);
+  listener.sin_port = htons(static_cast<std::uint16_t>(coach_port));
+  const auto deadline = after(timeout_s);
   while (Clock::now() < deadline) {
-    send_to(fd_, from, "(start)");
-    sockaddr_in ignored{};
-    if (receive(fd_, "(ok start)", 300, ignored)) return true;
+    send_to(fd_, listener, "(init (version 15))");
+    if (receive(fd_, "(init ok)", std::min(deadline, after(kResendMs / 1000.0)), server_)) return true;
   }
-  error = "the server did not confirm (start)";
+  error = "the server did not answer the offline coach on port " + std::to_string(coach_port);
   return false;
+}
+
+bool CoachStart::request(const std::string& command, const std::string& reply, double timeout_s, std::string& error) {
+  const auto deadline = after(timeout_s);
+  while (fd_ >= 0 && Clock::now() < deadline) {
+    send_to(fd_, server_, command);
+    sockaddr_in ignored{};
+    if (receive(fd_, reply, std::min(deadline, after(kResendMs / 1000.0)), ignored)) return true;
+  }
+  error = "the server did not answer " + command + " with " + reply;
+  return false;
+}
+
+bool CoachStart::await(const std::string& prefix, double timeout_s, std::string& error) {
+  sockaddr_in ignored{};
+  if (fd_ >= 0 && receive(fd_, prefix, after(timeout_s), ignored)) return true;
+  error = "the server sent no " + prefix + " to the offline coach";
+  return false;
+}
+
+bool CoachStart::send(const std::string& command) { return fd_ >= 0 && send_to(fd_, server_, command); }
+
+bool CoachStart::start(int coach_port, double timeout_s, std::string& error) {
+  const auto deadline = after(timeout_s);
+  if (!connect(coach_port, timeout_s, error)) return false;
+  const double left_s = std::chrono::duration<double>(deadline - Clock::now()).count();
+  return request("(start)", "(ok start)", left_s, error);
 }
 
 }  // namespace trainer

@@ -21,7 +21,7 @@ nlohmann::json to_json(const EvaluatorSettings& s) {
           {"keep_logs", p.keep_logs},
           {"taker_policy", p.taker_policy},
           {"connect_wait", p.connect_wait == ConnectWait::kSockets ? "sockets" : "gap"},
-          {"kickoff", p.kickoff == Kickoff::kTrainer ? "trainer" : "server"},
+          {"kickoff", kickoff_name(p.kickoff)},
           {"launch_gap_ms", p.launch_gap_ms},
           {"connect_timeout_s", p.connect_timeout_s}};
 }
@@ -42,7 +42,7 @@ EvaluatorSettings evaluator_settings_from_json(const nlohmann::json& j) {
     p.keep_logs = j.at("keep_logs").get<bool>();
     p.taker_policy = j.at("taker_policy").get<std::string>();
     p.connect_wait = j.at("connect_wait").get<std::string>() == "gap" ? ConnectWait::kGap : ConnectWait::kSockets;
-    p.kickoff = j.at("kickoff").get<std::string>() == "server" ? Kickoff::kServer : Kickoff::kTrainer;
+    p.kickoff = kickoff_from_name(j.at("kickoff").get<std::string>());
     p.launch_gap_ms = j.at("launch_gap_ms").get<int>();
     p.connect_timeout_s = j.at("connect_timeout_s").get<double>();
     return s;

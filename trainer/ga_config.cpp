@@ -30,6 +30,12 @@ void GaConfig::validate() const {
   require(max_generations >= 0 && max_generations <= 1000000, "generations", max_generations, "0..1000000");
   require(convergence_limit >= 1, "convergence", convergence_limit, ">= 1");
   require(best_list_size >= 1 && best_list_size <= population, "best-list", best_list_size, "1..population");
+  require(elite >= 0 && elite <= best_list_size && elite < population, "elite", elite,
+          "0..best-list and below population");
+  require(std::isfinite(init_sigma) && init_sigma > 0.0, "init-sigma", init_sigma, "> 0");
+  require(init_genes.empty() || init_genes.size() == layout.gene_count(), "init-policy", init_genes.size(),
+          "a network of the trainer's layout (genes)");
+  for (const double g : init_genes) require(g >= bounds.lo && g <= bounds.hi, "init-policy", g, "genes within the gene bounds");
   require(std::isfinite(bounds.lo), "gene-min", bounds.lo, "a finite number");
   require(std::isfinite(bounds.hi) && bounds.hi > bounds.lo, "gene-max", bounds.hi, "a finite number > --gene-min");
   require(layout.keepers >= 2 && layout.keepers <= 11, "keepers", layout.keepers, "2..11");
@@ -49,6 +55,9 @@ nlohmann::json to_json(const GaConfig& c) {
                         {"generations", c.max_generations},
                         {"convergence", c.convergence_limit},
                         {"best-list", c.best_list_size},
+                        {"elite", c.elite},
+                        {"init-genes", c.init_genes},
+                        {"init-sigma", c.init_sigma},
                         {"roulette-window", c.roulette_window},
                         {"gene-min", c.bounds.lo},
                         {"gene-max", c.bounds.hi},
@@ -73,6 +82,9 @@ GaConfig ga_config_from_json(const nlohmann::json& j, GaConfig c) {
       else if (key == "generations") c.max_generations = value.get<int>();
       else if (key == "convergence") c.convergence_limit = value.get<int>();
       else if (key == "best-list") c.best_list_size = value.get<int>();
+      else if (key == "elite") c.elite = value.get<int>();
+      else if (key == "init-genes") c.init_genes = value.get<std::vector<double>>();
+      else if (key == "init-sigma") c.init_sigma = value.get<double>();
       else if (key == "roulette-window") c.roulette_window = value.get<bool>();
       else if (key == "gene-min") c.bounds.lo = value.get<double>();
       else if (key == "gene-max") c.bounds.hi = value.get<double>();

@@ -2,6 +2,7 @@
 #pragma once
 
 #include <cstdint>
+#include <vector>
 
 #include <nlohmann/json.hpp>
 
@@ -22,6 +23,13 @@ struct GaConfig {
   int max_generations = 200;       ///< evolution stops after this many generations (--generations)
   int convergence_limit = 50;      ///< ... or when the best fitness has not improved for this many (--convergence)
   int best_list_size = 10;         ///< k (--best-list)
+  /// Elitism, an extension (0 = the thesis): this many of the best list, best first, are carried into every new
+  /// generation unchanged (and measured again with N_D like everyone) (--elite)
+  int elite = 0;
+  /// An extension: the initial population around a given network (empty: uniform random genes, as the thesis).
+  /// Individual 0 is the network itself, the others add Gaussian noise of `init_sigma` to every gene (--init-policy)
+  std::vector<double> init_genes;
+  double init_sigma = 0.1;         ///< (--init-sigma)
   /// Roulette weights: true = fitness minus the generation's minimum ("windowing": real selection pressure when
   /// all durations are similar, e.g. 10..15 s); false = raw fitness as in the thesis (--no-roulette-window)
   bool roulette_window = true;

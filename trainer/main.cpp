@@ -11,7 +11,9 @@
 #include <spdlog/sinks/stdout_color_sinks.h>
 #include <spdlog/spdlog.h>
 
+#include "keepaway_agent/policy_file.hpp"
 #include "trainer/inprocess/in_process_evaluator.hpp"
+#include "trainer/policy_export.hpp"
 #include "trainer/run_files.hpp"
 #include "trainer/training_run.hpp"
 
@@ -49,10 +51,11 @@ int main(int argc, char** argv) {
   std::string server_cmd;
   std::string player_cmd;
   std::string connect_wait = "sockets";
-  std::string kickoff = "trainer";
+  std::string kickoff;  // empty: held on minisim, trainer with --rcssserver
   std::string log_level = "info";
   std::string work_dir;
   std::string plot_script = TRAINER_DEFAULT_PLOT_SCRIPT;
+  std::string init_policy;
   bool rcssserver = false;
   int stop_after = -1;
   int jobs = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
@@ -81,6 +84,12 @@ int main(int argc, char** argv) {
   app.add_option("--convergence", ga.convergence_limit, "stop when the best fitness has not improved for this many "
                                                         "generations")->capture_default_str();
   app.add_option("--best-list", ga.best_list_size, "k, size of the best list")->capture_default_str();
+  app.add_option("--init-policy", init_policy, "an extension: start the population around this policy file's network "
+                                              "(same layout and input scaling as the trainer's; default: random genes)");
+  app.add_option("--init-sigma", ga.init_sigma, "std. dev. of the noise added to --init-policy's genes")
+      ->capture_default_str();
+  app.add_option("--elite", ga.elite, "elitism (an extension; 0 = the thesis): the best N of the best list go into "
+                                      "every new generation unchanged")->capture_default_str();
   app.add_flag("--roulette-window,!--no-roulette-window", ga.roulette_window,
                "roulette weights = fitness minus the generation's minimum (default); --no-roulette-window: raw "
                "fitness as in the thesis");
@@ -97,7 +106,8 @@ int main(int argc, char** argv) {
   app.add_option("--player-cmd", player_cmd, "player program and leading arguments (default: keepaway_player)");
   app.add_option("--server-arg", ev.process.server_args, "extra server token, e.g. server::min_dash_power=-100 "
                                                          "(repeatable; overrides the classic set-up)");
-  app.add_flag("--rcssserver", rcssserver, "the server is a real rcssserver: do not pass --max-episodes/--seed");
+  app.add_flag("--rcssserver", rcssserver, "the server is a real rcssserver: do not pass minisim's --max-episodes/"
+                                           "--seed/--synch-timeout-ms; --kickoff defaults to trainer");
   app.add_option("--match-timeout", ev.process.match_timeout_s, "seconds per match attempt (0: 60 + 10 per episode)")
       ->capture_default_str();
   app.add_option("--work-dir", work_dir, "directory of match logs (default: RUN/matches)");
@@ -105,9 +115,13 @@ int main(int argc, char** argv) {
   app.add_option("--taker-policy", ev.process.taker_policy, "takers' --policy")->capture_default_str();
   app.add_option("--connect-wait", connect_wait, "sockets (wait for each connection) or gap (fixed pauses)")
       ->capture_default_str();
-  app.add_option("--kickoff", kickoff, "trainer (connect as offline coach and send (start) once all players joined) "
-                                      "or server (it starts by itself, e.g. --server-arg server::keepaway_start=1)")
-      ->capture_default_str();
+  app.add_option("--kickoff", kickoff,
+                 "held (default on minisim: connect as trainer with (eye on) first, whose pending (done) holds the "
+                 "synchronous clock while the players join one by one, then (start): a result depends only on the "
+                 "genome and the seed, as with --evaluator inprocess), trainer (default with --rcssserver, which waits "
+                 "at most 1.25 s for a trainer's (done) and so cannot be held: connect as offline coach once all "
+                 "players joined and send (start); players join while cycles run, results per seed vary) or server "
+                 "(it starts by itself, e.g. --server-arg server::keepaway_start=1)");
   app.add_option("--launch-gap-ms", ev.process.launch_gap_ms, "pause between player launches, ms")
       ->capture_default_str();
   app.add_option("--plot-script", plot_script, "learning-curve script (empty: none)")->capture_default_str();
@@ -128,8 +142,11 @@ int main(int argc, char** argv) {
     if (connect_wait != "sockets" && connect_wait != "gap") {
       throw CLI::ValidationError("--connect-wait " + connect_wait + " is not known (allowed: sockets, gap)");
     }
-    if (kickoff != "trainer" && kickoff != "server") {
-      throw CLI::ValidationError("--kickoff " + kickoff + " is not known (allowed: trainer, server)");
+    if (kickoff.empty()) kickoff = rcssserver ? "trainer" : "held";
+    const trainer::Kickoff kickoff_mode = trainer::kickoff_from_name(kickoff);
+    if (kickoff_mode == trainer::Kickoff::kHeld && rcssserver) {
+      throw CLI::ValidationError("--kickoff held needs minisim: rcssserver waits at most 1.25 s for a trainer's "
+                                 "(done), so it cannot hold the clock (use --kickoff trainer or server)");
     }
     if (jobs < 1 || jobs > 256) throw CLI::ValidationError("--jobs " + std::to_string(jobs) + " is out of range (1..256)");
     if (stop_after < -1) throw CLI::ValidationError("--stop-after-generation must be >= 0");
@@ -146,6 +163,19 @@ int main(int argc, char** argv) {
       std::tie(spec, state) = trainer::load_run(resume_dir);
       spec.command += " # resumed: " + command;
     } else {
+      if (!init_policy.empty()) {
+        const keepaway::PolicyFile start = keepaway::load_policy_file(init_policy);
+        if (start.input_scaling != trainer::trainer_input_scaling(ga.layout)) {
+          throw CLI::ValidationError("--init-policy " + init_policy + ": its input_scaling is not the trainer's "
+                                     "(distances x 0.1, angles x 1/90)");
+        }
+        try {
+          ga.init_genes = trainer::policy_to_genome(ga.layout, start).genes;
+        } catch (const std::invalid_argument& e) {
+          throw CLI::ValidationError("--init-policy " + init_policy + ": " + e.what() +
+                                     " (check --keepers, --takers, --hidden, --biases)");
+        }
+      }
       ga.validate();
       spec.dir = out_dir;
       spec.ga = ga;
@@ -157,7 +187,7 @@ int main(int argc, char** argv) {
       if (ev.process.player_cmd.empty()) throw CLI::ValidationError("--player-cmd must not be empty");
       ev.process.minisim_flags = !rcssserver;
       ev.process.connect_wait = connect_wait == "gap" ? trainer::ConnectWait::kGap : trainer::ConnectWait::kSockets;
-      ev.process.kickoff = kickoff == "server" ? trainer::Kickoff::kServer : trainer::Kickoff::kTrainer;
+      ev.process.kickoff = kickoff_mode;
       if (ev.process.launch_gap_ms < 0) throw CLI::ValidationError("--launch-gap-ms must be >= 0");
       if (ev.process.match_timeout_s < 0) throw CLI::ValidationError("--match-timeout must be >= 0");
       ev.process.work_dir = work_dir.empty() ? fs::absolute(fs::path(out_dir) / "matches") : fs::absolute(work_dir);

@@ -1,12 +1,14 @@
-// ProcessEvaluator: per attempt a fresh directory, free ports, the server, keepers then takers launched in order,
-// a poll loop over the .kwy log and the children (done, crashed, hung), and the children always reaped.
+// ProcessEvaluator: per attempt a fresh directory, free ports, the server, (held: the trainer holding the clock),
+// keepers then takers launched in order, the kick-off, a poll loop over the .kwy log and the children (done, crashed,
+// hung), and the children always reaped.
 #include "trainer/process_evaluator.hpp"
 
 #include <unistd.h>
 
 #include <algorithm>
-#include <cstdio>
 #include <chrono>
+#include <cmath>
+#include <cstdio>
 #include <fstream>
 #include <mutex>
 #include <sstream>
@@ -16,8 +18,8 @@
 #include "trainer/classic_setup.hpp"
 #include "trainer/coach_start.hpp"
 #include "trainer/kwy_log.hpp"
+#include "trainer/match_seeds.hpp"
 #include "trainer/parallel_requests.hpp"
-#include "trainer/random_streams.hpp"
 #include "trainer/subprocess.hpp"
 
 namespace trainer {
@@ -84,6 +86,25 @@ std::vector<KwyEpisode> read_episodes(const fs::path& dir) {
 
 }  // namespace
 
+std::string kickoff_name(Kickoff kickoff) {
+  switch (kickoff) {
+    case Kickoff::kHeld:
+      return "held";
+    case Kickoff::kTrainer:
+      return "trainer";
+    case Kickoff::kServer:
+      return "server";
+  }
+  return "held";
+}
+
+Kickoff kickoff_from_name(const std::string& name) {
+  for (Kickoff k : {Kickoff::kHeld, Kickoff::kTrainer, Kickoff::kServer}) {
+    if (kickoff_name(k) == name) return k;
+  }
+  throw std::invalid_argument("--kickoff " + name + " is not known (allowed: held, trainer, server)");
+}
+
 ProcessEvaluator::ProcessEvaluator(ProcessEvaluatorOptions options, std::shared_ptr<spdlog::logger> logger)
     : options_(std::move(options)), log_(std::move(logger)) {
   if (!log_) throw std::invalid_argument("ProcessEvaluator: logger required");
@@ -95,6 +116,10 @@ ProcessEvaluator::ProcessEvaluator(ProcessEvaluatorOptions options, std::shared_
   if (options_.match_timeout_s < 0.0) throw std::invalid_argument("--match-timeout must be >= 0");
   if (!options_.write_policy) throw std::invalid_argument("ProcessEvaluator: write_policy required");
   if (options_.work_dir.empty()) throw std::invalid_argument("ProcessEvaluator: work directory required");
+  if (options_.kickoff == Kickoff::kHeld && !options_.minisim_flags) {
+    throw std::invalid_argument("--kickoff held needs minisim: rcssserver waits at most 1.25 s for a trainer's (done), "
+                                "so it cannot hold the clock (use --kickoff trainer or server)");
+  }
   // Programs given as paths are made absolute: every child runs in its own match directory.
   for (auto* cmd : {&options_.server_cmd, &options_.player_cmd}) {
     if (cmd->front().find('/') != std::string::npos) cmd->front() = fs::absolute(cmd->front()).string();
@@ -105,7 +130,7 @@ ProcessEvaluator::ProcessEvaluator(ProcessEvaluatorOptions options, std::shared_
 
 std::vector<std::string> ProcessEvaluator::server_command(const EvalRequest& request, const std::vector<int>& ports,
                                                           const fs::path& log_dir) const {
-  const std::uint64_t seed = derive_seed(request.seed, "server") & 0x7fffffffULL;
+  const std::uint64_t seed = match_stream_seed(request.seed, "server");
   std::vector<std::string> argv = options_.server_cmd;
   std::vector<std::string> classic = {
       "server::port=" + std::to_string(ports.at(0)),
@@ -124,7 +149,34 @@ std::vector<std::string> ProcessEvaluator::server_command(const EvalRequest& req
   if (options_.minisim_flags) {
     argv.insert(argv.end(), {"--max-episodes", std::to_string(request.episodes), "--seed", std::to_string(seed)});
   }
+  if (options_.kickoff == Kickoff::kHeld) {
+    const auto ms = static_cast<long long>(std::ceil(attempt_timeout_s(request) * 1000.0));
+    argv.insert(argv.end(), {"--synch-timeout-ms", std::to_string(std::max(1LL, ms))});
+  }
   return argv;
+}
+
+std::vector<std::string> ProcessEvaluator::player_command(const EvalRequest& request, int index, int player_port,
+                                                          const fs::path& policy) const {
+  const bool keeper = index < options_.keepers;
+  std::vector<std::string> argv = options_.player_cmd;
+  const std::vector<std::string> args = {
+      "--role", keeper ? "keeper" : "taker", "--keepers", std::to_string(options_.keepers), "--takers",
+      std::to_string(options_.takers), "--host", "127.0.0.1", "--port", std::to_string(player_port), "--team",
+      keeper ? options_.keeper_team : options_.taker_team, "--policy",
+      keeper ? "nn:" + policy.string() : options_.taker_policy, "--seed",
+      std::to_string(match_stream_seed(request.seed, player_stream_name(options_.keepers, index)))};
+  argv.insert(argv.end(), args.begin(), args.end());
+  if (options_.kickoff == Kickoff::kHeld) {
+    // A joined player hears nothing until everybody has: it must not take the silence for a vanished server.
+    const auto ms = static_cast<long long>(std::ceil(attempt_timeout_s(request) * 1000.0));
+    argv.insert(argv.end(), {"--server-timeout-ms", std::to_string(std::clamp(ms, 100LL, 600000LL))});
+  }
+  return argv;
+}
+
+double ProcessEvaluator::attempt_timeout_s(const EvalRequest& request) const {
+  return options_.match_timeout_s > 0.0 ? options_.match_timeout_s : 60.0 + 10.0 * request.episodes;
 }
 
 ProcessEvaluator::Attempt ProcessEvaluator::run_attempt_(const EvalRequest& request, const fs::path& dir) const {
@@ -137,8 +189,7 @@ ProcessEvaluator::Attempt ProcessEvaluator::run_attempt_(const EvalRequest& requ
   const std::vector<int> ports = pick_free_udp_ports(3);
   const auto server_argv = server_command(request, ports, dir);
   std::ofstream(dir / "commands.txt") << join(server_argv) << "\n";
-  const double timeout_s =
-      options_.match_timeout_s > 0.0 ? options_.match_timeout_s : 60.0 + 10.0 * request.episodes;
+  const double timeout_s = attempt_timeout_s(request);
   const auto deadline = Clock::now() + std::chrono::duration_cast<Clock::duration>(
                                            std::chrono::duration<double>(timeout_s));
 
@@ -169,9 +220,30 @@ ProcessEvaluator::Attempt ProcessEvaluator::run_attempt_(const EvalRequest& requ
     return true;
   };
 
+  const bool held = options_.kickoff == Kickoff::kHeld;
+  CoachStart coach;
   bool count_connections = options_.connect_wait == ConnectWait::kSockets;
   int baseline = 0;
-  if (count_connections) {
+  if (held) {
+    // The trainer joins first and turns its eye on; once it has its (think), the server waits for its (done).
+    // (Its port bound first, so the first (init) is not lost to a server still starting.)
+    wait_until([&] { return udp_port_in_use(ports[1]); }, options_.connect_timeout_s);
+    std::string error;
+    if (!coach.connect(ports[1], options_.connect_timeout_s, error) ||
+        !coach.request("(eye on)", "(ok eye on)", options_.connect_timeout_s, error) ||
+        !coach.await("(think)", options_.connect_timeout_s, error)) {
+      if (auto e = server.poll()) return fail("the server exited at start-up (" + e->describe() + ")");
+      return fail(error + " (the held kick-off needs minisim in synchronous mode)");
+    }
+    if (count_connections) {
+      baseline = count_sockets(server.pid());
+      if (baseline < 0) {
+        log_->warn("match {}: cannot count the server's sockets; launching players {} ms apart", request.label,
+                   options_.launch_gap_ms);
+        count_connections = false;
+      }
+    }
+  } else if (count_connections) {
     if (!wait_until([&] { return udp_port_in_use(ports[0]); }, options_.connect_timeout_s)) {
       if (auto e = server.poll()) return fail("the server exited at start-up (" + e->describe() + ")");
       log_->warn("match {}: the server did not bind port {} within {} s; launching players anyway", request.label,
@@ -187,16 +259,8 @@ ProcessEvaluator::Attempt ProcessEvaluator::run_attempt_(const EvalRequest& requ
   const int total = options_.keepers + options_.takers;
   for (int i = 0; i < total; ++i) {
     const bool keeper = i < options_.keepers;
-    const int number = keeper ? i + 1 : i - options_.keepers + 1;
-    std::string name = (keeper ? "keeper" : "taker") + std::to_string(number);
-    std::vector<std::string> argv = options_.player_cmd;
-    const std::vector<std::string> args = {
-        "--role", keeper ? "keeper" : "taker", "--keepers", std::to_string(options_.keepers), "--takers",
-        std::to_string(options_.takers), "--host", "127.0.0.1", "--port", std::to_string(ports[0]), "--team",
-        keeper ? options_.keeper_team : options_.taker_team, "--policy",
-        keeper ? "nn:" + policy.string() : options_.taker_policy, "--seed",
-        std::to_string(derive_seed(request.seed, name) & 0x7fffffffULL)};
-    argv.insert(argv.end(), args.begin(), args.end());
+    std::string name = player_stream_name(options_.keepers, i);
+    const std::vector<std::string> argv = player_command(request, i, ports[0], policy);
     if (i == 0) std::ofstream(dir / "commands.txt", std::ios::app) << join(argv) << "\n";
     if (options_.launch_gap_ms > 0 && i > 0) std::this_thread::sleep_for(std::chrono::milliseconds(options_.launch_gap_ms));
     try {
@@ -204,12 +268,18 @@ ProcessEvaluator::Attempt ProcessEvaluator::run_attempt_(const EvalRequest& requ
     } catch (const std::exception& e) {
       return fail(e.what());
     }
-    if (count_connections && (keeper || i == total - 1)) {  // keepers in turn; takers' order does not matter
+    // Held: every player in turn (its number comes with its seed). Otherwise keepers in turn; takers' order is free.
+    if (count_connections && (held || keeper || i == total - 1)) {
       ChildProcess& proc = *players.back().proc;
       const bool connected = wait_until(
           [&] { return count_sockets(server.pid()) >= baseline + i + 1 || proc.poll().has_value(); },
           options_.connect_timeout_s);
       if (!connected && !server.poll()) {
+        if (held) {
+          char secs[32];
+          std::snprintf(secs, sizeof secs, "%.1f", options_.connect_timeout_s);
+          return fail(name + " did not connect within " + secs + " s");
+        }
         log_->warn("match {}: no new server socket for {} within {} s; no longer waiting for connections",
                    request.label, name, options_.connect_timeout_s);
         count_connections = false;
@@ -217,8 +287,15 @@ ProcessEvaluator::Attempt ProcessEvaluator::run_attempt_(const EvalRequest& requ
     }
   }
 
-  CoachStart coach;
-  if (options_.kickoff == Kickoff::kTrainer) {
+  if (held) {
+    // Everybody is in: kick off, stop watching, and release the held cycle.
+    std::string error;
+    if (!coach.request("(start)", "(ok start)", options_.connect_timeout_s, error) ||
+        !coach.request("(eye off)", "(ok eye off)", options_.connect_timeout_s, error) || !coach.send("(done)")) {
+      if (auto e = server.poll()) return fail("the server ended (" + e->describe() + ") before the kick-off");
+      return fail(error.empty() ? "cannot send (done) to the server" : error);
+    }
+  } else if (options_.kickoff == Kickoff::kTrainer) {
     std::string error;
     if (!coach.start(ports[1], options_.connect_timeout_s, error)) return fail(error);
   }

@@ -65,6 +65,12 @@ Population ThreePhaseGa::breed(const Population& parents, GaState& state, int ge
   Population children;
   const auto size = static_cast<std::size_t>(config_.population);
   children.reserve(size + 1);
+  // Elitism (0 in the thesis): the best of the best list go on unchanged.
+  std::vector<const Individual*> elite;
+  for (const Individual& b : state.best_list) elite.push_back(&b);
+  std::stable_sort(elite.begin(), elite.end(), [](const Individual* x, const Individual* y) { return x->fitness > y->fitness; });
+  elite.resize(std::min(elite.size(), static_cast<std::size_t>(config_.elite)));
+  for (const Individual* e : elite) children.push_back(*e);
   while (children.size() < size) {
     const Individual& a = parents[roulette_select(fitness, state.streams.selection)];
     const Individual& b = parents[roulette_select(fitness, state.streams.selection)];
@@ -94,7 +100,12 @@ void ThreePhaseGa::pre_evolution_(GaState& state) {
     Individual ind;
     ind.id = state.next_id++;
     ind.born = 0;
-    ind.genome = random_genome(config_.layout.gene_count(), config_.bounds, state.streams.init);
+    if (config_.init_genes.empty()) {
+      ind.genome = random_genome(config_.layout.gene_count(), config_.bounds, state.streams.init);
+    } else {
+      ind.genome.genes = config_.init_genes;
+      if (i > 0) mutate_gaussian(ind.genome, 1.0, config_.init_sigma, config_.bounds, state.streams.init);
+    }
     state.population.push_back(std::move(ind));
   }
   std::vector<Individual*> all;

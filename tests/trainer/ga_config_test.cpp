@@ -19,6 +19,7 @@ TEST(GaConfig, ThesisDefaults) {
   EXPECT_EQ(c.max_generations, 200);
   EXPECT_EQ(c.convergence_limit, 50);
   EXPECT_EQ(c.best_list_size, 10);
+  EXPECT_EQ(c.elite, 0);  // the thesis keeps no elite
   EXPECT_EQ(c.layout.gene_count(), 117u);
   EXPECT_NO_THROW(c.validate());
 }
@@ -35,6 +36,8 @@ TEST(GaConfig, InvalidValuesNameTheFlag) {
       {[](GaConfig& c) { c.max_generations = -1; }, "--generations -1"},
       {[](GaConfig& c) { c.convergence_limit = 0; }, "--convergence 0"},
       {[](GaConfig& c) { c.best_list_size = 51; }, "--best-list 51"},
+      {[](GaConfig& c) { c.elite = 11; }, "--elite 11"},
+      {[](GaConfig& c) { c.elite = -1; }, "--elite -1"},
       {[](GaConfig& c) { c.bounds.hi = -2.0; }, "--gene-max -2"},
       {[](GaConfig& c) { c.layout.keepers = 1; }, "--keepers 1"},
       {[](GaConfig& c) { c.layout.takers = 0; }, "--takers 0"},
@@ -59,6 +62,7 @@ TEST(GaConfig, JsonRoundTripAndUnknownKeys) {
   c.population = 20;
   c.layout.hidden_sizes = {4};
   c.layout.biases = true;
+  c.elite = 2;
   EXPECT_EQ(ga_config_from_json(to_json(c)), c);
   EXPECT_THROW(ga_config_from_json(nlohmann::json{{"popluation", 3}}), std::invalid_argument);
   EXPECT_THROW(ga_config_from_json(nlohmann::json{{"population", "many"}}), std::invalid_argument);

@@ -7,6 +7,7 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <cerrno>
 #include <filesystem>
 #include <fstream>
@@ -100,6 +101,38 @@ TEST_F(ProcessEvaluatorTest, ServerCommandHasTheClassicSetUp) {
   }
 }
 
+TEST_F(ProcessEvaluatorTest, HeldKickoffWaitsForEveryDoneAndKeepsPlayersPatient) {
+  auto o = options("ok");
+  o.kickoff = Kickoff::kHeld;
+  o.match_timeout_s = 12.5;
+  ProcessEvaluator held(o, quiet());
+  const auto reqs = requests(1, 10);
+  const auto has = [](const std::vector<std::string>& argv, const std::string& flag, const std::string& value) {
+    const auto it = std::find(argv.begin(), argv.end(), flag);
+    return it != argv.end() && it + 1 != argv.end() && *(it + 1) == value;
+  };
+  EXPECT_TRUE(has(held.server_command(reqs[0], {7001, 7002, 7003}, "/logs"), "--synch-timeout-ms", "12500"));
+  const auto keeper = held.player_command(reqs[0], 0, 7001, "/p.json");
+  EXPECT_TRUE(has(keeper, "--server-timeout-ms", "12500"));
+  EXPECT_TRUE(has(keeper, "--policy", "nn:/p.json"));
+  EXPECT_TRUE(has(held.player_command(reqs[0], 4, 7001, "/p.json"), "--role", "taker"));
+  o.kickoff = Kickoff::kTrainer;  // rcssserver's way: no minisim flag, players keep their default patience
+  ProcessEvaluator trainer_kickoff(o, quiet());
+  const auto server = trainer_kickoff.server_command(reqs[0], {7001, 7002, 7003}, "/logs");
+  EXPECT_EQ(std::find(server.begin(), server.end(), "--synch-timeout-ms"), server.end());
+  const auto player = trainer_kickoff.player_command(reqs[0], 0, 7001, "/p.json");
+  EXPECT_EQ(std::find(player.begin(), player.end(), "--server-timeout-ms"), player.end());
+  // Seeds as the in-process match derives them: keeper1's differs from taker1's and from another request's.
+  const auto seed_of = [](const std::vector<std::string>& argv) { return *(std::find(argv.begin(), argv.end(), "--seed") + 1); };
+  EXPECT_NE(seed_of(keeper), seed_of(held.player_command(reqs[0], 3, 7001, "/p.json")));
+  EXPECT_NE(seed_of(keeper), seed_of(held.player_command(requests(2, 10)[1], 0, 7001, "/p.json")));
+}
+
+TEST_F(ProcessEvaluatorTest, KickoffNamesRoundTrip) {
+  for (Kickoff k : {Kickoff::kHeld, Kickoff::kTrainer, Kickoff::kServer}) EXPECT_EQ(kickoff_from_name(kickoff_name(k)), k);
+  EXPECT_THROW(kickoff_from_name("magic"), std::invalid_argument);
+}
+
 TEST_F(ProcessEvaluatorTest, ParallelJobsGiveTheSameResults) {
   auto o = options("ok");
   ProcessEvaluator serial(o, quiet());
@@ -173,6 +206,10 @@ TEST_F(ProcessEvaluatorTest, BadOptionsAreRefused) {
   EXPECT_THROW(ProcessEvaluator(o, quiet()), std::invalid_argument);
   o = options("ok");
   o.write_policy = nullptr;
+  EXPECT_THROW(ProcessEvaluator(o, quiet()), std::invalid_argument);
+  o = options("ok");
+  o.kickoff = Kickoff::kHeld;
+  o.minisim_flags = false;  // a real rcssserver cannot hold the clock
   EXPECT_THROW(ProcessEvaluator(o, quiet()), std::invalid_argument);
 }
 

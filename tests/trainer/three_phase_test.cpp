@@ -3,6 +3,9 @@
 #include "trainer/three_phase.hpp"
 
 #include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
 #include <spdlog/sinks/null_sink.h>
 
 #include "trainer/fake_evaluator.hpp"
@@ -174,6 +177,52 @@ TEST(ThreePhaseGa, ResumeFromJsonCheckpointRepeatsTheUninterruptedRun) {
   EXPECT_EQ(resumed, part);
   ga.evolve(resumed);
   EXPECT_EQ(resumed, full);
+}
+
+TEST(ThreePhaseGa, EliteCarriesTheBestOfTheBestListUnchanged) {
+  GaConfig c = small_config();
+  c.elite = 2;
+  c.mutation_rate = 1.0;  // every bred child differs from every parent
+  FakeEvaluator ev;
+  ThreePhaseGa ga(c, ev, quiet());
+  GaState s = ga.initial_state();
+  ga.step(s);
+  Population list = s.best_list;
+  std::sort(list.begin(), list.end(), [](const Individual& a, const Individual& b) { return a.fitness > b.fitness; });
+  const Population kids = ga.breed(s.population, s, 1);
+  ASSERT_EQ(kids.size(), 12u);
+  EXPECT_EQ(kids[0].genome.genes, list[0].genome.genes);
+  EXPECT_EQ(kids[1].genome.genes, list[1].genome.genes);
+  for (std::size_t i = 2; i < kids.size(); ++i) EXPECT_NE(kids[i].genome.genes, list[2].genome.genes);
+  // Without elitism (the thesis) no child is a copy.
+  c.elite = 0;
+  ThreePhaseGa plain(c, ev, quiet());
+  GaState p = plain.initial_state();
+  plain.step(p);
+  for (const auto& k : plain.breed(p.population, p, 1)) {
+    for (const auto& b : p.best_list) EXPECT_NE(k.genome.genes, b.genome.genes);
+  }
+}
+
+TEST(ThreePhaseGa, InitialPopulationAroundAGivenNetwork) {
+  GaConfig c = small_config();
+  c.init_genes.assign(c.layout.gene_count(), 0.25);
+  c.init_sigma = 0.05;
+  FakeEvaluator ev;
+  ThreePhaseGa ga(c, ev, quiet());
+  GaState s = ga.initial_state();
+  ga.step(s);
+  ASSERT_EQ(s.population.size(), 12u);
+  EXPECT_EQ(s.population[0].genome.genes, c.init_genes);  // the network itself
+  for (std::size_t i = 1; i < s.population.size(); ++i) {
+    const auto& g = s.population[i].genome.genes;
+    EXPECT_NE(g, c.init_genes);
+    double worst = 0.0;
+    for (std::size_t j = 0; j < g.size(); ++j) worst = std::max(worst, std::abs(g[j] - 0.25));
+    EXPECT_LT(worst, 6 * 0.05);  // Gaussian noise of sigma 0.05 on every gene
+  }
+  c.init_genes.resize(5);  // not the layout's gene count
+  EXPECT_THROW(c.validate(), std::invalid_argument);
 }
 
 TEST(ThreePhaseGa, BreedKeepsBoundsAndPopulationSize) {

@@ -5,7 +5,7 @@
 
 #include "minisim/server/server_config.hpp"
 #include "trainer/classic_setup.hpp"
-#include "trainer/random_streams.hpp"
+#include "trainer/match_seeds.hpp"
 
 namespace trainer::inprocess {
 
@@ -22,7 +22,7 @@ std::vector<std::string> classic_server_tokens(const MatchSetup& setup) {
 }
 
 std::uint64_t match_stream_seed(std::uint64_t match_seed, std::string_view name) {
-  return derive_seed(match_seed, name) & 0x7fffffffULL;
+  return trainer::match_stream_seed(match_seed, name);
 }
 
 minisim::MatchParams build_match_params(const MatchSetup& setup) {
@@ -41,8 +41,6 @@ minisim::MatchParams build_match_params(const MatchSetup& setup) {
   return minisim::MatchParams::build(config.server, config.player, seed);
 }
 
-std::string agent_stream_name(const MatchSetup& setup, int index) {
-  return index < setup.keepers ? "keeper" + std::to_string(index + 1) : "taker" + std::to_string(index - setup.keepers + 1);
-}
+std::string agent_stream_name(const MatchSetup& setup, int index) { return player_stream_name(setup.keepers, index); }
 
 }  // namespace trainer::inprocess

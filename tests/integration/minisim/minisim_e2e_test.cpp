@@ -5,46 +5,31 @@
 #include <map>
 #include <regex>
 
-#include "test_support.hpp"
+#include "tests/support/process_support.hpp"
 
 namespace {
 
 namespace fs = std::filesystem;
-using minisim::test::ChildProcess;
-using minisim::test::head_of;
-using minisim::test::UdpClient;
+using ka::test::ChildProcess;
+using ka::test::head_of;
+using ka::test::TempDir;
+using ka::test::UdpClient;
 
 const std::string kMinisim = std::string(KA_BIN_DIR) + "/minisim";
 const fs::path kTranscripts = fs::path(KA_TEST_DATA_DIR) / "transcripts" / "rcssserver15";
 
-/// A temporary working directory, removed at the end.
-struct TempDir {
-  TempDir() : path(fs::temp_directory_path() / ("minisim_e2e_" + std::to_string(::getpid()) + "_" + std::to_string(counter()++))) {
-    fs::create_directories(path);
-  }
-  ~TempDir() {
-    std::error_code ec;
-    fs::remove_all(path, ec);
-  }
-  static int& counter() {
-    static int n = 0;
-    return n;
-  }
-  fs::path path;
-};
-
 /// A running minisim on free ports with the transcripts' keepaway settings plus `extra` arguments.
 struct Minisim {
-  explicit Minisim(std::vector<std::string> extra = {}, bool synch = true) : port(minisim::test::free_port_triple()) {
+  explicit Minisim(std::vector<std::string> extra = {}, bool synch = true) : port(ka::test::free_port_triple()) {
     std::vector<std::string> args = {
-        std::string("server::synch_mode=") + (synch ? "true" : "false"), "server::keepaway=true",
+        kMinisim, std::string("server::synch_mode=") + (synch ? "true" : "false"), "server::keepaway=true",
         "server::keepaway_start=-1", "server::keepaway_log_dir=./logs", "server::keepaway_log_fixed=true",
         "server::keepaway_log_fixed_name=kwy", "server::half_time=-1", "server::use_offside=false",
         "server::forbid_kick_off_offside=false", "server::drop_ball_time=0", "server::coach_w_referee=true",
         "server::text_logging=false", "server::game_logging=false", "server::port=" + std::to_string(port),
         "server::coach_port=" + std::to_string(port + 1), "server::olcoach_port=" + std::to_string(port + 2)};
     args.insert(args.end(), extra.begin(), extra.end());
-    process.emplace(kMinisim, args, dir.path, dir.path / "minisim.log");
+    process.emplace(args, dir.path() / "minisim.log", dir.path());
     // wait until it answers: a trainer init is harmless (it can leave again)
     for (int i = 0; i < 100 && !ready(); ++i) std::this_thread::sleep_for(std::chrono::milliseconds(20));
   }
@@ -60,10 +45,10 @@ struct Minisim {
   }
   std::string log() const {
     std::string all;
-    for (auto& l : minisim::test::read_lines(dir.path / "minisim.log")) all += l + "\n";
+    for (auto& l : ka::test::read_lines(dir.path() / "minisim.log")) all += l + "\n";
     return all;
   }
-  TempDir dir;
+  TempDir dir{"minisim_e2e"};
   int port;
   std::optional<ChildProcess> process;
 };
@@ -97,7 +82,7 @@ class Handshake : public ::testing::TestWithParam<int> {};
 
 TEST_P(Handshake, SameMessagesAndParametersAsRcssserver15) {
   const int version = GetParam();
-  const auto transcript = minisim::test::read_lines(kTranscripts / ("v" + std::to_string(version) + "_player.txt"));
+  const auto transcript = ka::test::read_lines(kTranscripts / ("v" + std::to_string(version) + "_player.txt"));
   ASSERT_GE(transcript.size(), 40u);
   Minisim server;
   UdpClient keeper;
@@ -244,7 +229,7 @@ std::vector<std::string> scripted_episode_log(int seed) {
   }
   if (!code) code = server.process->wait_for(std::chrono::seconds(5));
   EXPECT_EQ(code, 0) << server.log();
-  return minisim::test::read_lines(server.dir.path / "logs" / "kwy.kwy");
+  return ka::test::read_lines(server.dir.path() / "logs" / "kwy.kwy");
 }
 
 TEST(Minisim, SameSeedSameEpisodeLogAndExitAfterMaxEpisodes) {
@@ -259,28 +244,29 @@ TEST(Minisim, SameSeedSameEpisodeLogAndExitAfterMaxEpisodes) {
 }
 
 TEST(Minisim, CommandLineErrors) {
-  TempDir dir;
+  TempDir dir("minisim_e2e");
   {
-    ChildProcess p(kMinisim, {"server::no_such_param=1"}, dir.path, dir.path / "out.txt");
+    ChildProcess p({kMinisim, "server::no_such_param=1"}, dir.path() / "out.txt", dir.path());
     EXPECT_EQ(p.wait_for(std::chrono::seconds(10)), 2);
   }
-  EXPECT_NE(minisim::test::read_lines(dir.path / "out.txt").at(0).find("no_such_param"), std::string::npos);
+  EXPECT_NE(ka::test::read_lines(dir.path() / "out.txt").at(0).find("no_such_param"), std::string::npos);
   {
-    ChildProcess p(kMinisim, {"server::visible_angle=abc"}, dir.path, dir.path / "out.txt");
+    ChildProcess p({kMinisim, "server::visible_angle=abc"}, dir.path() / "out.txt", dir.path());
     EXPECT_EQ(p.wait_for(std::chrono::seconds(10)), 2);
   }
   {
-    ChildProcess p(kMinisim, {"--help"}, dir.path, dir.path / "out.txt");
+    ChildProcess p({kMinisim, "--help"}, dir.path() / "out.txt", dir.path());
     EXPECT_EQ(p.wait_for(std::chrono::seconds(10)), 0);
   }
   // a port in use: start one server, then another on the same ports
   Minisim first;
-  ChildProcess second(kMinisim, {"server::port=" + std::to_string(first.port), "server::coach_port=" + std::to_string(first.port + 1),
-                                 "server::olcoach_port=" + std::to_string(first.port + 2)},
-                      dir.path, dir.path / "second.txt");
+  ChildProcess second({kMinisim, "server::port=" + std::to_string(first.port),
+                       "server::coach_port=" + std::to_string(first.port + 1),
+                       "server::olcoach_port=" + std::to_string(first.port + 2)},
+                      dir.path() / "second.txt", dir.path());
   EXPECT_EQ(second.wait_for(std::chrono::seconds(10)), 1);
   bool named = false;
-  for (auto& l : minisim::test::read_lines(dir.path / "second.txt")) named = named || l.find(std::to_string(first.port)) != std::string::npos;
+  for (auto& l : ka::test::read_lines(dir.path() / "second.txt")) named = named || l.find(std::to_string(first.port)) != std::string::npos;
   EXPECT_TRUE(named);
 }
 

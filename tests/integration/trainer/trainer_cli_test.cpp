@@ -14,21 +14,16 @@
 #include <nlohmann/json.hpp>
 
 #include "keepaway_agent/policy_file.hpp"
-#include "trainer/subprocess.hpp"
+#include "tests/support/process_support.hpp"
 
 namespace {
 
 namespace fs = std::filesystem;
+using ka::test::ChildProcess;
+using ka::test::slurp;
 
 const std::string kTrainer = std::string(KA_BIN_DIR) + "/trainer";
 const std::string kFakes = KA_TRAINER_TEST_DIR;
-
-std::string slurp(const fs::path& p) {
-  std::ifstream in(p);
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
 
 /// generations.csv without its last (wall seconds) column.
 std::string deterministic_columns(const fs::path& csv) {
@@ -67,13 +62,9 @@ class TrainerCli : public ::testing::Test {
   int run(const std::vector<std::string>& args, const std::string& name = "trainer") {
     std::vector<std::string> argv{kTrainer};
     argv.insert(argv.end(), args.begin(), args.end());
-    trainer::ChildProcess p(argv, root_, root_ / (name + ".out"));
-    const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(120);
-    while (!p.poll() && std::chrono::steady_clock::now() < deadline) {
-      std::this_thread::sleep_for(std::chrono::milliseconds(10));
-    }
-    const trainer::ExitInfo e = p.stop();
-    return e.signalled ? 128 + e.code : e.code;
+    ChildProcess p(argv, root_ / (name + ".out"), root_);
+    p.wait_for(std::chrono::seconds(120));
+    return p.stop();
   }
   std::string output(const std::string& name = "trainer") const { return slurp(root_ / (name + ".out")); }
   /// A short run on the fake server: population 6, 2 generations (or `small`: population 2, 1 generation).
@@ -98,6 +89,11 @@ TEST_F(TrainerCli, HelpAndUsageErrors) {
   EXPECT_EQ(run({"--out", (root_ / "x").string(), "--best-list", "60"}), 2);
   EXPECT_EQ(run({"--out", (root_ / "x").string(), "--evaluator", "magic"}), 2);
   EXPECT_EQ(run({"--out", (root_ / "x").string(), "--jobs", "0"}), 2);
+  EXPECT_EQ(run({"--out", (root_ / "x").string(), "--kickoff", "magic"}), 2);
+  EXPECT_NE(output().find("allowed: held, trainer, server"), std::string::npos) << output();
+  EXPECT_EQ(run({"--out", (root_ / "x").string(), "--evaluator", "process", "--rcssserver", "--kickoff", "held"}), 2);
+  EXPECT_NE(output().find("--kickoff held needs minisim"), std::string::npos) << output();
+  EXPECT_FALSE(fs::exists(root_ / "x"));
   EXPECT_EQ(run({"--population", "6"}), 2);  // neither --out nor --resume
   EXPECT_EQ(run({"--resume", (root_ / "nothing").string()}), 1);
   EXPECT_NE(output().find("no checkpoint"), std::string::npos) << output();
@@ -140,6 +136,7 @@ TEST_F(TrainerCli, EndToEndOnMinisim) {
   EXPECT_GT(result.at("best_fitness").get<double>(), 0.0);
   EXPECT_GE(result.at("episodes").get<int>(), 6 * 2 + 2 * 6 * 1 + 2 * 2);  // pre + generations + post (+ re-checks)
   EXPECT_NO_THROW(keepaway::load_policy_file(out / "best_policy.json"));
+  EXPECT_NE(slurp(out / "checkpoint.json").find("\"held\""), std::string::npos);  // minisim's default kick-off
 #endif
 }
 
@@ -174,10 +171,10 @@ TEST_F(TrainerCli, KilledDuringARunResumesToTheSameResult) {
   const auto args = fake_server_run(killed, "ok", "0.05");
   argv.insert(argv.end(), args.begin(), args.end());
   {
-    trainer::ChildProcess p(argv, root_, root_ / "killed.out");
+    ChildProcess p(argv, root_ / "killed.out", root_);
     const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(60);
     int generation = -1;
-    while (generation < 1 && !p.poll() && std::chrono::steady_clock::now() < deadline) {
+    while (generation < 1 && !p.wait_for(std::chrono::milliseconds(0)) && std::chrono::steady_clock::now() < deadline) {
       std::this_thread::sleep_for(std::chrono::milliseconds(5));
       const auto j = nlohmann::json::parse(slurp(killed / "checkpoint.json"), nullptr, false);
       if (!j.is_discarded() && j.contains("state")) generation = j["state"]["generation"].get<int>();
