@@ -2,7 +2,8 @@
 #include "keepaway_agent/actions.hpp"
 
 #include <cmath>
-#include <cstdio>
+
+#include "rcss_client/protocol/format_g.hpp"
 
 namespace keepaway {
 
@@ -11,9 +12,7 @@ namespace {
 void append_number(std::string& out, double v) {
   if (!std::isfinite(v)) v = 0.0;
   if (std::fabs(v) < 5e-7) v = 0.0;
-  char buf[32];
-  std::snprintf(buf, sizeof buf, "%.6g", v);
-  out += buf;
+  rcss::protocol::append_g6(out, v);  // "%.6g"
 }
 
 }  // namespace

@@ -4,6 +4,7 @@
 #include <charconv>
 #include <cmath>
 
+#include "minisim/server/text_cursor.hpp"
 #include "rcss_client/protocol/landmarks.hpp"
 
 namespace minisim::server {
@@ -18,14 +19,6 @@ void append_int(std::string& out, int v) {
 }
 
 void append_rounded(std::string& out, double deg) { append_number(out, std::rint(deg)); }
-
-void counter(std::string& out, std::string_view name, int value) {
-  out += " (";
-  out += name;
-  out += ' ';
-  append_int(out, value);
-  out += ')';
-}
 
 std::string_view width_name(ViewWidth w) {
   switch (w) {
@@ -46,172 +39,175 @@ void append_quoted(std::string& out, std::string_view text) {
 
 }  // namespace
 
-void append_number(std::string& out, double value) {
-  // std::to_chars general with precision 6 prints exactly what %g prints, several times faster.
-  char buf[32];
-  const auto r = std::to_chars(buf, buf + sizeof buf, value, std::chars_format::general, 6);
-  out.append(buf, r.ptr);
-}
+void append_number(std::string& out, double value) { rp::append_g6(out, value); }
 
 void encode_sense_body(const BodySensation& s, int version, std::string& out) {
-  out += "(sense_body ";
-  append_int(out, s.time);
-  out += " (view_mode ";
-  out += s.view_quality == ViewQuality::kLow ? "low " : "high ";
-  out += width_name(s.view_width);
-  out += ") (stamina ";
-  append_number(out, s.stamina);
-  out += ' ';
-  append_number(out, s.effort);
+  TextCursor w(out, 1024 + s.card.size());
+  w.lit("(sense_body ");
+  w.integer(s.time);
+  w.lit(" (view_mode ");
+  w.lit(s.view_quality == ViewQuality::kLow ? "low " : "high ");
+  w.lit(width_name(s.view_width));
+  w.lit(") (stamina ");
+  w.num(s.stamina);
+  w.ch(' ');
+  w.num(s.effort);
   if (version >= 13) {
-    out += ' ';
-    append_number(out, s.capacity);
+    w.ch(' ');
+    w.num(s.capacity);
   }
-  out += ") (speed ";
-  append_number(out, s.speed_amount);
-  out += ' ';
-  append_rounded(out, s.speed_dir_deg);
-  out += ") (head_angle ";
-  append_rounded(out, s.head_angle_deg);
-  out += ')';
-  counter(out, "kick", s.kick_count);
-  counter(out, "dash", s.dash_count);
-  counter(out, "turn", s.turn_count);
-  counter(out, "say", s.say_count);
-  counter(out, "turn_neck", s.turn_neck_count);
-  counter(out, "catch", s.catch_count);
-  counter(out, "move", s.move_count);
-  counter(out, "change_view", s.change_view_count);
-  if (version >= 18) counter(out, "change_focus", s.change_focus_count);
-  out += " (arm (movable ";
-  append_int(out, s.arm.movable);
-  out += ") (expires ";
-  append_int(out, s.arm.expires);
-  out += ") (target ";
-  append_number(out, s.arm.target_dist);
-  out += ' ';
-  append_rounded(out, s.arm.target_dir_deg);
-  out += ") (count ";
-  append_int(out, s.arm.count);
-  out += ")) (focus (target ";
+  w.lit(") (speed ");
+  w.num(s.speed_amount);
+  w.ch(' ');
+  w.num(std::rint(s.speed_dir_deg));
+  w.lit(") (head_angle ");
+  w.num(std::rint(s.head_angle_deg));
+  w.ch(')');
+  w.counter("kick", s.kick_count);
+  w.counter("dash", s.dash_count);
+  w.counter("turn", s.turn_count);
+  w.counter("say", s.say_count);
+  w.counter("turn_neck", s.turn_neck_count);
+  w.counter("catch", s.catch_count);
+  w.counter("move", s.move_count);
+  w.counter("change_view", s.change_view_count);
+  if (version >= 18) w.counter("change_focus", s.change_focus_count);
+  w.lit(" (arm (movable ");
+  w.integer(s.arm.movable);
+  w.lit(") (expires ");
+  w.integer(s.arm.expires);
+  w.lit(") (target ");
+  w.num(s.arm.target_dist);
+  w.ch(' ');
+  w.num(std::rint(s.arm.target_dir_deg));
+  w.lit(") (count ");
+  w.integer(s.arm.count);
+  w.lit(")) (focus (target ");
   if (s.focus.side == Side::kNeutral) {
-    out += "none";
+    w.lit("none");
   } else {
-    out += side_char(s.focus.side);
-    out += ' ';
-    append_int(out, s.focus.unum);
+    w.ch(side_char(s.focus.side));
+    w.ch(' ');
+    w.integer(s.focus.unum);
   }
-  out += ") (count ";
-  append_int(out, s.focus.count);
-  out += ")) (tackle (expires ";
-  append_int(out, s.tackle.expires);
-  out += ") (count ";
-  append_int(out, s.tackle.count);
-  out += ")) (collision";
-  if (!s.collided_ball && !s.collided_player && !s.collided_post) out += " none";
-  if (s.collided_ball) out += " (ball)";
-  if (s.collided_player) out += " (player)";
-  if (s.collided_post) out += " (post)";
-  out += ')';
+  w.lit(") (count ");
+  w.integer(s.focus.count);
+  w.lit(")) (tackle (expires ");
+  w.integer(s.tackle.expires);
+  w.lit(") (count ");
+  w.integer(s.tackle.count);
+  w.lit(")) (collision");
+  if (!s.collided_ball && !s.collided_player && !s.collided_post) w.lit(" none");
+  if (s.collided_ball) w.lit(" (ball)");
+  if (s.collided_player) w.lit(" (player)");
+  if (s.collided_post) w.lit(" (post)");
+  w.ch(')');
   if (version >= 14) {
     // rcssserver 15.0.1 writes two spaces after "foul"; 19.0.0 (our v18+ form) one.
-    out += version >= 18 ? " (foul (charged " : " (foul  (charged ";
-    append_int(out, s.foul_charged);
-    out += ") (card ";
-    out += s.card;
-    out += "))";
+    w.lit(version >= 18 ? " (foul (charged " : " (foul  (charged ");
+    w.integer(s.foul_charged);
+    w.lit(") (card ");
+    w.lit(s.card);
+    w.lit("))");
   }
-  if (version >= 18) out += " (focus_point 0 0)";
-  out += ')';
+  if (version >= 18) w.lit(" (focus_point 0 0)");
+  w.ch(')');
+  w.finish();
 }
 
 void encode_see(const VisualSensation& s, int version, std::string& out) {
-  out += "(see ";
-  append_int(out, s.time);
+  // Room for the longest form of every object (a number takes at most 13 chars), with slack at the end.
+  std::size_t room = 96 + 96 * (s.landmarks.size() + s.lines.size() + 1);
+  for (const auto& p : s.players) room += 192 + p.team.size();
+  TextCursor w(out, room);
+  w.lit("(see ");
+  w.integer(s.time);
   for (const auto& l : s.landmarks) {
     const rp::Landmark& lm = rp::landmark(l.id);
     if (l.behind) {
-      out += lm.is_goal ? " ((G) " : " ((F) ";
+      w.lit(lm.is_goal ? " ((G) " : " ((F) ");
     } else {
-      out += " ((";
-      out += lm.name;
-      out += ") ";
+      w.lit(" ((");
+      w.lit(lm.name);
+      w.lit(") ");
     }
-    append_number(out, l.dist);
-    out += ' ';
-    append_rounded(out, l.dir_deg);
+    w.num(l.dist);
+    w.ch(' ');
+    w.num(std::rint(l.dir_deg));
     if (!l.behind && l.dist_chg && l.dir_chg_deg) {
-      out += ' ';
-      append_number(out, *l.dist_chg);
-      out += ' ';
-      append_number(out, *l.dir_chg_deg);
+      w.ch(' ');
+      w.num(*l.dist_chg);
+      w.ch(' ');
+      w.num(*l.dir_chg_deg);
     }
-    out += ')';
+    w.ch(')');
   }
   if (s.ball) {
     const auto& b = *s.ball;
-    out += b.behind ? " ((B) " : " ((b) ";
-    append_number(out, b.dist);
-    out += ' ';
-    append_rounded(out, b.dir_deg);
+    w.lit(b.behind ? " ((B) " : " ((b) ");
+    w.num(b.dist);
+    w.ch(' ');
+    w.num(std::rint(b.dir_deg));
     if (!b.behind && b.dist_chg && b.dir_chg_deg) {
-      out += ' ';
-      append_number(out, *b.dist_chg);
-      out += ' ';
-      append_number(out, *b.dir_chg_deg);
+      w.ch(' ');
+      w.num(*b.dist_chg);
+      w.ch(' ');
+      w.num(*b.dir_chg_deg);
     }
-    out += ')';
+    w.ch(')');
   }
   for (const auto& p : s.players) {
     if (p.behind) {
-      out += " ((P) ";
+      w.lit(" ((P) ");
     } else if (p.team.empty()) {
-      out += " ((p) ";
+      w.lit(" ((p) ");
     } else {
-      out += " ((p ";
-      append_quoted(out, p.team);
+      w.lit(" ((p \"");
+      w.lit(p.team);
+      w.ch('"');
       if (p.unum > 0) {
-        out += ' ';
-        append_int(out, p.unum);
-        if (p.goalie) out += " goalie";
+        w.ch(' ');
+        w.integer(p.unum);
+        if (p.goalie) w.lit(" goalie");
       }
-      out += ") ";
+      w.lit(") ");
     }
-    append_number(out, p.dist);
-    out += ' ';
-    append_rounded(out, p.dir_deg);
+    w.num(p.dist);
+    w.ch(' ');
+    w.num(std::rint(p.dir_deg));
     if (!p.behind) {
       if (p.dist_chg && p.dir_chg_deg) {
-        out += ' ';
-        append_number(out, *p.dist_chg);
-        out += ' ';
-        append_number(out, *p.dir_chg_deg);
+        w.ch(' ');
+        w.num(*p.dist_chg);
+        w.ch(' ');
+        w.num(*p.dir_chg_deg);
         if (p.body_dir_deg && p.head_dir_deg) {
-          out += ' ';
-          append_rounded(out, *p.body_dir_deg);
-          out += ' ';
-          append_rounded(out, *p.head_dir_deg);
+          w.ch(' ');
+          w.num(std::rint(*p.body_dir_deg));
+          w.ch(' ');
+          w.num(std::rint(*p.head_dir_deg));
         }
       }
       if (p.point_dir_deg) {
-        out += ' ';
-        append_rounded(out, *p.point_dir_deg);
+        w.ch(' ');
+        w.num(std::rint(*p.point_dir_deg));
       }
-      if (p.tackling) out += " t";
-      else if (p.kicking && version >= 13) out += " k";
+      if (p.tackling) w.lit(" t");
+      else if (p.kicking && version >= 13) w.lit(" k");
     }
-    out += ')';
+    w.ch(')');
   }
   for (const auto& l : s.lines) {
-    out += " ((";
-    out += rp::field_lines()[l.which].name;
-    out += ") ";
-    append_number(out, l.dist);
-    out += ' ';
-    append_rounded(out, l.dir_deg);
-    out += ')';
+    w.lit(" ((");
+    w.lit(rp::field_lines()[l.which].name);
+    w.lit(") ");
+    w.num(l.dist);
+    w.ch(' ');
+    w.num(std::rint(l.dir_deg));
+    w.ch(')');
   }
-  out += ')';
+  w.ch(')');
+  w.finish();
 }
 
 void encode_player_hear(const AuralSensation& s, std::string& out) {

@@ -11,6 +11,7 @@ add_library(rcss_protocol
   decode_sense_body.cpp
   decode_util.cpp
   decoder.cpp
+  format_g.cpp
   landmarks.cpp
   params.cpp
   sexpr.cpp

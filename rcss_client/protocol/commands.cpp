@@ -4,14 +4,14 @@
 #include <charconv>
 #include <cmath>
 
+#include "rcss_client/protocol/format_g.hpp"
+
 namespace rcss::protocol {
 
 void CommandWriter::append_number(std::string& out, double value) {
   if (!std::isfinite(value)) value = 0.0;
   if (value == 0.0) value = 0.0;  // -0 prints as 0
-  char buf[32];
-  const auto res = std::to_chars(buf, buf + sizeof buf, value, std::chars_format::general, 6);
-  out.append(buf, res.ptr);
+  append_g6(out, value);
 }
 
 std::string CommandWriter::take() {

@@ -24,6 +24,10 @@ Result read_values(const SDocument& doc, const SNode& obj, const SNode& name, Ob
       continue;
     }
     if (out.count == 7) return error_at(doc, *a, ErrorKind::kBadValue, "too many values for a seen object");
+    if (const auto v = to_double(*a)) {  // the common case without building a Result
+      out.v[out.count++] = *v;
+      continue;
+    }
     if (auto e = read_double(doc, a, obj, "object value", out.v[out.count])) return e;
     ++out.count;
   }
@@ -150,6 +154,21 @@ Result add_player(const SDocument& doc, const SNode& obj, const SNode& name, boo
   return std::nullopt;
 }
 
+/// Adds one seen object by the first word of its name.
+Result add_object(const SDocument& doc, const SNode& obj, const SNode& name, const ObjectValues& vals, See& out) {
+  const std::string_view kind = doc.first_child(name)->text;
+  if (kind == "f") return add_landmark(doc, obj, name, false, false, vals, out);
+  if (kind == "p") return add_player(doc, obj, name, false, vals, out);
+  if (kind == "b") return add_ball(doc, obj, name, false, vals, out);
+  if (kind == "l") return add_line(doc, obj, name, vals, out);
+  if (kind == "g") return add_landmark(doc, obj, name, false, true, vals, out);
+  if (kind == "P") return add_player(doc, obj, name, true, vals, out);
+  if (kind == "B") return add_ball(doc, obj, name, true, vals, out);
+  if (kind == "F") return add_landmark(doc, obj, name, true, false, vals, out);
+  if (kind == "G") return add_landmark(doc, obj, name, true, true, vals, out);
+  return error_at(doc, name, ErrorKind::kBadValue, "unknown object");
+}
+
 }  // namespace
 
 Result decode_see(const SDocument& doc, const SNode& msg, See& out) {
@@ -166,19 +185,7 @@ Result decode_see(const SDocument& doc, const SNode& msg, See& out) {
       return error_at(doc, *obj, ErrorKind::kBadValue, "expected an object name such as (b) or (f c)");
     ObjectValues vals;
     if (auto e = read_values(doc, *obj, *name, vals)) return e;
-    const std::string_view kind = doc.first_child(*name)->text;
-    Result r;
-    if (kind == "f") r = add_landmark(doc, *obj, *name, false, false, vals, out);
-    else if (kind == "p") r = add_player(doc, *obj, *name, false, vals, out);
-    else if (kind == "b") r = add_ball(doc, *obj, *name, false, vals, out);
-    else if (kind == "l") r = add_line(doc, *obj, *name, vals, out);
-    else if (kind == "g") r = add_landmark(doc, *obj, *name, false, true, vals, out);
-    else if (kind == "P") r = add_player(doc, *obj, *name, true, vals, out);
-    else if (kind == "B") r = add_ball(doc, *obj, *name, true, vals, out);
-    else if (kind == "F") r = add_landmark(doc, *obj, *name, true, false, vals, out);
-    else if (kind == "G") r = add_landmark(doc, *obj, *name, true, true, vals, out);
-    else r = error_at(doc, *name, ErrorKind::kBadValue, "unknown object");
-    if (r) return r;
+    if (auto r = add_object(doc, *obj, *name, vals, out)) return r;
   }
   return std::nullopt;
 }

@@ -40,73 +40,81 @@ std::string_view SDocument::head(const SNode& list) const {
 
 std::optional<DecodeError> SParser::parse(std::string_view text, SDocument& doc) {
   if (const auto nul = text.find('\0'); nul != std::string_view::npos) text = text.substr(0, nul);
-  doc.nodes_.clear();
+  doc.count_ = 0;
   doc.source_ = text;
   if (text.size() > kMaxMessageBytes)
     return make_error(ErrorKind::kTooLong, text, kMaxMessageBytes,
                       "message of " + std::to_string(text.size()) + " bytes, limit " + std::to_string(kMaxMessageBytes));
-  open_.clear();
-  last_.clear();
-  doc.nodes_.push_back(SNode{SNode::Kind::kList, 0, text, SNode::kNone, SNode::kNone, 0});
-  // The innermost open list and its last child live in locals; open_ / last_ hold the enclosing lists' pairs.
+  // Every node starts at its own byte, so the text's length plus the root bounds the count: written in place.
+  const std::size_t n = text.size();
+  if (doc.nodes_.size() < n + 1) doc.nodes_.resize(n + 1);
+  SNode* const nodes = doc.nodes_.data();
+  nodes[0] = SNode{SNode::Kind::kList, 0, text, SNode::kNone, SNode::kNone, 0};
+  std::uint32_t count = 1;
+  // The innermost open list and its last child live in locals; the stacks hold the enclosing lists' pairs.
+  std::array<std::uint32_t, kMaxDepth> open_stack;
+  std::array<std::uint32_t, kMaxDepth> last_stack;
+  int depth = 0;
   std::uint32_t parent = 0;
   std::uint32_t last = SNode::kNone;
 
   auto append = [&](SNode::Kind kind, std::size_t at, std::string_view node_text) -> std::uint32_t {
-    const auto idx = static_cast<std::uint32_t>(doc.nodes_.size());
-    doc.nodes_.push_back(SNode{kind, static_cast<std::uint32_t>(at), node_text, SNode::kNone, SNode::kNone, 0});
-    SNode* nodes = doc.nodes_.data();
+    const std::uint32_t idx = count++;
+    nodes[idx] = SNode{kind, static_cast<std::uint32_t>(at), node_text, SNode::kNone, SNode::kNone, 0};
     if (last == SNode::kNone) nodes[parent].first_child = idx;
     else nodes[last].next = idx;
     last = idx;
     ++nodes[parent].child_count;
     return idx;
   };
+  auto fail = [&](ErrorKind kind, std::size_t at, std::string detail) {
+    doc.count_ = count;
+    return make_error(kind, text, at, std::move(detail));
+  };
 
-  const std::size_t n = text.size();
+  const char* const s = text.data();
   std::size_t i = 0;
   while (i < n) {
-    const char c = text[i];
+    const char c = s[i];
     if (is_space(c)) {
       ++i;
     } else if (c == '(') {
-      if (static_cast<int>(open_.size()) + 1 > kMaxDepth)
-        return make_error(ErrorKind::kTooDeep, text, i, "nesting deeper than " + std::to_string(kMaxDepth));
+      if (depth + 1 > kMaxDepth) return fail(ErrorKind::kTooDeep, i, "nesting deeper than " + std::to_string(kMaxDepth));
       const auto idx = append(SNode::Kind::kList, i, {});
-      open_.push_back(parent);
-      last_.push_back(last);
+      open_stack[static_cast<std::size_t>(depth)] = parent;
+      last_stack[static_cast<std::size_t>(depth)] = last;
+      ++depth;
       parent = idx;
       last = SNode::kNone;
       ++i;
     } else if (c == ')') {
-      if (open_.empty()) return make_error(ErrorKind::kUnexpectedClose, text, i, "')' with no '(' open");
-      SNode& list = doc.nodes_[parent];
-      list.text = text.substr(list.offset, i + 1 - list.offset);
-      parent = open_.back();
-      last = last_.back();
-      open_.pop_back();
-      last_.pop_back();
+      if (depth == 0) return fail(ErrorKind::kUnexpectedClose, i, "')' with no '(' open");
+      SNode& list = nodes[parent];
+      list.text = std::string_view(s + list.offset, i + 1 - list.offset);
+      --depth;
+      parent = open_stack[static_cast<std::size_t>(depth)];
+      last = last_stack[static_cast<std::size_t>(depth)];
       ++i;
     } else if (c == '"') {
       const std::size_t close = text.find('"', i + 1);
-      if (close == std::string_view::npos)
-        return make_error(ErrorKind::kUnterminatedString, text, i, "'\"' never closed");
-      append(SNode::Kind::kString, i, text.substr(i + 1, close - i - 1));
+      if (close == std::string_view::npos) return fail(ErrorKind::kUnterminatedString, i, "'\"' never closed");
+      append(SNode::Kind::kString, i, std::string_view(s + i + 1, close - i - 1));
       i = close + 1;
     } else {
-      std::size_t j = i;
-      while (j < n && !ends_atom(text[j])) ++j;
-      if (open_.empty()) return make_error(ErrorKind::kTrailingGarbage, text, i, "text outside any expression");
-      append(SNode::Kind::kAtom, i, text.substr(i, j - i));
+      std::size_t j = i + 1;
+      while (j < n && !ends_atom(s[j])) ++j;
+      if (depth == 0) return fail(ErrorKind::kTrailingGarbage, i, "text outside any expression");
+      append(SNode::Kind::kAtom, i, std::string_view(s + i, j - i));
       i = j;
     }
   }
-  if (!open_.empty()) {
-    const SNode& unclosed = doc.nodes_[parent];
+  doc.count_ = count;
+  if (depth != 0) {
+    const SNode& unclosed = nodes[parent];
     return make_error(ErrorKind::kUnbalanced, text, unclosed.offset,
-                      std::to_string(open_.size()) + " '(' not closed by the end of the message");
+                      std::to_string(depth) + " '(' not closed by the end of the message");
   }
-  if (doc.nodes_.front().child_count == 0) return make_error(ErrorKind::kEmpty, text, 0, "no expression");
+  if (nodes[0].child_count == 0) return make_error(ErrorKind::kEmpty, text, 0, "no expression");
   return std::nullopt;
 }
 

@@ -38,7 +38,7 @@ class SDocument {
   const SNode& root() const { return nodes_.front(); }
   const SNode& node(std::uint32_t index) const { return nodes_[index]; }
   std::string_view source() const { return source_; }
-  std::size_t size() const { return nodes_.size(); }
+  std::size_t size() const { return count_; }
 
   /// The child at position `i` of a list, or nullptr.
   const SNode* child(const SNode& list, std::uint32_t i) const;
@@ -55,7 +55,8 @@ class SDocument {
 
  private:
   friend class SParser;
-  std::vector<SNode> nodes_;
+  std::vector<SNode> nodes_;  // grown to one node per source byte (an upper bound), only ever grows
+  std::size_t count_ = 0;     // nodes in use
   std::string_view source_;
 };
 
@@ -64,10 +65,6 @@ class SParser {
  public:
   /// Parses `text` into `doc`; returns the error, or nullopt on success.
   std::optional<DecodeError> parse(std::string_view text, SDocument& doc);
-
- private:
-  std::vector<std::uint32_t> open_;  // stack of open lists, reused
-  std::vector<std::uint32_t> last_;  // last child of each open list
 };
 
 /// An atom as a finite double, or nullopt (NaN, inf, junk and out-of-range values are refused).

@@ -43,8 +43,10 @@ Vec2 unit_deg(double deg) {
     }
   };
   static const Table table;
-  const double r = std::round(deg);
-  if (r == deg && r >= -360.0 && r <= 360.0) return table.v[static_cast<int>(r) + 360];
+  if (deg >= -360.0 && deg <= 360.0) {
+    const int r = static_cast<int>(deg);
+    if (r == deg) return table.v[static_cast<std::size_t>(r + 360)];
+  }
   return Vec2::polar_deg(1.0, deg);
 }
 
