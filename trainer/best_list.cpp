@@ -1,4 +1,5 @@
-// Best-list rules: seeded from the k best, entered only by strictly beating the minimum.
+// Best-list rules: seeded from the k best, entered only by strictly beating the minimum; a member measured again
+// (an elite) pools its measurements.
 #include "trainer/best_list.hpp"
 
 #include <algorithm>
@@ -30,6 +31,15 @@ void BestList::seed_from(const Population& pop) {
 bool BestList::beats_minimum(double fitness) const { return !full() || fitness > min_fitness(); }
 
 bool BestList::offer(const Individual& ind) {
+  // An elite measured again is the same chromosome: pool the measurements (episode-weighted) instead of a clone.
+  const auto same = std::find_if(items_.begin(), items_.end(), [&](const Individual& x) { return x.id == ind.id; });
+  if (same != items_.end()) {
+    const double n = static_cast<double>(same->episodes) + static_cast<double>(ind.episodes);
+    if (n > 0.0) same->fitness = (same->fitness * same->episodes + ind.fitness * ind.episodes) / n;
+    same->episodes += ind.episodes;
+    sort_();
+    return true;
+  }
   if (!beats_minimum(ind.fitness)) return false;
   if (full()) items_.pop_back();
   items_.push_back(ind);

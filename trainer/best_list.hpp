@@ -18,7 +18,8 @@ class BestList {
   void seed_from(const Population& pop);
   /// Whether a fitness strictly beats the list's minimum (always true while the list is not full).
   bool beats_minimum(double fitness) const;
-  /// Inserts `ind` if it beats the minimum, dropping the worst when full; returns whether it entered.
+  /// Inserts `ind` if it beats the minimum, dropping the worst when full; returns whether it entered. A member with
+  /// the same id (an elite measured again) is not duplicated: its fitness becomes the episode-weighted mean.
   bool offer(const Individual& ind);
 
   /// Lowest fitness in the list, s (0 when empty).

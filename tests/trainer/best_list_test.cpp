@@ -42,6 +42,20 @@ TEST(BestList, EntersOnlyByStrictlyBeatingTheMinimum) {
   EXPECT_EQ(list.size(), 3u);
 }
 
+TEST(BestList, AMemberMeasuredAgainPoolsItsEpisodesInsteadOfACopy) {
+  BestList list(3);
+  Individual a = ind(1, 10.0);
+  a.episodes = 50;
+  list.seed_from({a, ind(2, 6.0), ind(3, 7.0)});
+  Individual again = ind(1, 3.0);  // the same chromosome, another 50 episodes
+  again.episodes = 50;
+  EXPECT_TRUE(list.offer(again));
+  EXPECT_EQ(list.size(), 3u);
+  EXPECT_EQ(ids(list), (std::vector<std::uint64_t>{3, 1, 2}));  // 7.0, then (10 + 3) / 2 = 6.5, then 6.0
+  EXPECT_DOUBLE_EQ(list.items()[1].fitness, 6.5);
+  EXPECT_EQ(list.items()[1].episodes, 100);
+}
+
 TEST(BestList, NotFullAcceptsAnything) {
   BestList list(4);
   EXPECT_TRUE(list.beats_minimum(-1.0));
