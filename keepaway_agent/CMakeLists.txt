@@ -2,7 +2,6 @@
 add_library(keepaway
   actions.cpp
   agent.cpp
-  body_skills.cpp
   keeper.cpp
   policy.cpp
   policy_file.cpp

@@ -4,18 +4,12 @@
 #include <optional>
 #include <string>
 
+#include "rcss_client/skills/body_command.hpp"
+
 namespace keepaway {
 
-/// The one body command of a cycle.
-struct BodyCommand {
-  enum class Kind { kNone, kDash, kTurn, kKick } kind = Kind::kNone;
-  double power = 0.0;    ///< dash or kick power
-  double dir_deg = 0.0;  ///< kick direction relative to the body; turn moment (deg)
-  static BodyCommand none() { return {}; }
-  static BodyCommand dash(double power) { return {Kind::kDash, power, 0.0}; }
-  static BodyCommand turn(double moment_deg) { return {Kind::kTurn, 0.0, moment_deg}; }
-  static BodyCommand kick(double power, double dir_deg) { return {Kind::kKick, power, dir_deg}; }
-};
+/// The one body command of a cycle (the client library's skills return it).
+using BodyCommand = rcss::client::skills::BodyCommand;
 
 /// Everything an agent sends in one cycle.
 struct CycleCommands {

@@ -4,9 +4,11 @@
 #include <algorithm>
 #include <limits>
 
-#include "keepaway_agent/body_skills.hpp"
+#include "rcss_client/skills/skills.hpp"
 
 namespace keepaway {
+
+namespace skills = rcss::client::skills;
 
 namespace {
 
@@ -47,7 +49,7 @@ CycleCommands Keeper::act(const WorldModel& wm, std::mt19937_64& rng) {
     c.body = without_ball(wm);
   }
   // Neck toward the region's centre, as the classic players do (the world model keeps body and neck apart).
-  c.turn_neck_deg = neck_toward(wm, region.center);
+  c.turn_neck_deg = skills::neck_toward(wm, region.center);
   return c;
 }
 
@@ -58,7 +60,7 @@ BodyCommand Keeper::with_ball(const WorldModel& wm, std::mt19937_64& rng) {
     const auto& mate = wm.teammate(pass_to_unum_);
     if (mate.known()) {
       bool reached = false;
-      BodyCommand k = pass_kick(wm, mate.pos, kPassEndSpeed, &reached);
+      BodyCommand k = skills::kick_to_point(wm, mate.pos, kPassEndSpeed, &reached);
       ++pass_kicks_;
       if (reached) pass_to_unum_ = 0;
       return k;
@@ -73,7 +75,7 @@ BodyCommand Keeper::with_ball(const WorldModel& wm, std::mt19937_64& rng) {
   if (static_cast<int>(mates.size()) < keepers_ - 1 || static_cast<int>(opponents.size()) < takers_) {
     ++stats_.forced_holds;
     ++stats_.holds;
-    return hold_ball(wm, opp_pos, region_half(wm));
+    return skills::hold_ball(wm, opp_pos, region_half(wm));
   }
   positions_.keepers.clear();
   unums_.clear();
@@ -90,36 +92,36 @@ BodyCommand Keeper::with_ball(const WorldModel& wm, std::mt19937_64& rng) {
   const int action = std::clamp(policy_->choose(features_.values, rng), 0, keepers_ - 1);
   if (action == 0) {
     ++stats_.holds;
-    return hold_ball(wm, opp_pos, region_half(wm));
+    return skills::hold_ball(wm, opp_pos, region_half(wm));
   }
   ++stats_.passes;
   pass_to_unum_ = unums_[static_cast<std::size_t>(features_.keeper_order[static_cast<std::size_t>(action)])];
   pass_kicks_ = 1;
   bool reached = false;
-  BodyCommand k = pass_kick(wm, positions_.keepers[static_cast<std::size_t>(features_.keeper_order[static_cast<std::size_t>(action)])],
-                            kPassEndSpeed, &reached);
+  BodyCommand k = skills::kick_to_point(wm, positions_.keepers[static_cast<std::size_t>(features_.keeper_order[static_cast<std::size_t>(action)])],
+                                    kPassEndSpeed, &reached);
   if (reached) {
     pass_to_unum_ = 0;
     return k;
   }
   // One kick cannot do it: stop the ball first (a kick against a moving ball's noisy velocity aims badly), pass next.
-  return kick_to_velocity(wm, wm.self().vel);
+  return skills::kick_to_velocity(wm, wm.self().vel);
 }
 
 BodyCommand Keeper::without_ball(const WorldModel& wm) {
   const auto mates = confident_teammates(wm, min_conf_);
   const auto opponents = confident_opponents(wm, min_conf_);
   // Everyone, self included, is judged by the same estimate, so the keepers agree on who goes.
-  const int my_cycles = cycles_to_ball(wm, wm.self().pos, kTeammateSpeed, 1);
+  const int my_cycles = skills::cycles_to_ball(wm, wm.self().pos, kTeammateSpeed, 1);
   bool fastest = true;
   for (const auto& m : mates) {
-    const int t = cycles_to_ball(wm, m.pos, kTeammateSpeed, 1);
+    const int t = skills::cycles_to_ball(wm, m.pos, kTeammateSpeed, 1);
     if (t < my_cycles || (t == my_cycles && m.unum < wm.self().unum)) {
       fastest = false;
       break;
     }
   }
-  if (fastest) return intercept(wm, kBackUp_m);
+  if (fastest) return skills::intercept(wm, kBackUp_m);
   // Get open: the pass would come from where the ball is.
   std::vector<Vec2> others = positions(mates);
   const auto opp = positions(opponents);
@@ -136,8 +138,8 @@ BodyCommand Keeper::without_ball(const WorldModel& wm) {
     if (congestion(*open_target_) <= kOpenHysteresis * congestion(target)) target = *open_target_;
   }
   open_target_ = target;
-  BodyCommand c = go_to_point(wm, target, kOpenStop_m, kOpenTurn_deg, kBackUp_m);
-  if (c.kind == BodyCommand::Kind::kNone) c = turn_to_point(wm, wm.ball().pos, kOpenTurn_deg);
+  BodyCommand c = skills::go_to_point(wm, target, kOpenStop_m, kOpenTurn_deg, kBackUp_m);
+  if (c.kind == BodyCommand::Kind::kNone) c = skills::turn_to_point(wm, wm.ball().pos, kOpenTurn_deg);
   return c;
 }
 

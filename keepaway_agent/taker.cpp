@@ -4,11 +4,16 @@
 #include <algorithm>
 #include <limits>
 
-#include "keepaway_agent/body_skills.hpp"
+#include "rcss_client/skills/skills.hpp"
 
 namespace keepaway {
 
+namespace skills = rcss::client::skills;
+
 namespace {
+
+/// The classic taker's hold distance: player_size + ball_size + 0.3 x kickable_margin (m).
+constexpr double kTakerHoldDist_m = 0.3 + 0.085 + 0.3 * 0.7;
 
 constexpr double kMarkDist_m = 4.0;
 constexpr double kChargeHolderFrom_m = 2.5;
@@ -20,7 +25,7 @@ constexpr double kHeldReach = 1.5;      // a keeper this many kickable distances
 CycleCommands Taker::act(const WorldModel& wm) const {
   CycleCommands c;
   const Region region = region_from(wm);
-  c.turn_neck_deg = neck_toward(wm, region.center);
+  c.turn_neck_deg = skills::neck_toward(wm, region.center);
   const auto& ball = wm.ball();
   if (!ball.known() || ball.pos_conf < 0.1) {
     c.body = BodyCommand::turn(60.0);
@@ -54,7 +59,7 @@ CycleCommands Taker::act(const WorldModel& wm) const {
     }
   }
   if (wm.ball_kickable() && closer == 0) {
-    c.body = hold_ball(wm, positions(keepers), {0.0, 0.0}, kTakerHoldDist_m);
+    c.body = skills::hold_ball(wm, positions(keepers), {0.0, 0.0}, kTakerHoldDist_m);
     return c;
   }
   if (mates.size() + 1 > 2 && closer >= 2 && !keepers.empty()) {
@@ -84,24 +89,24 @@ CycleCommands Taker::act(const WorldModel& wm) const {
       const Vec2 to_ball = ball.pos - best->pos;
       const double len = to_ball.norm();
       const Vec2 target = len > kMarkDist_m ? best->pos + to_ball * (kMarkDist_m / len) : best->pos + to_ball * 0.5;
-      c.body = go_to_point(wm, target, 1.0, 10.0);
-      if (c.body.kind == BodyCommand::Kind::kNone) c.body = turn_to_point(wm, ball.pos, 10.0);
+      c.body = skills::go_to_point(wm, target, 1.0, 10.0);
+      if (c.body.kind == BodyCommand::Kind::kNone) c.body = skills::turn_to_point(wm, ball.pos, 10.0);
       return c;
     }
   }
   // A teammate has the ball (closest of all players and in reach): leave it to him.
   if (mate_dist < my_dist && mate_dist < keeper_dist && mate_dist <= wm.kickable_distance()) {
-    c.body = turn_to_point(wm, ball.pos, 5.0);
+    c.body = skills::turn_to_point(wm, ball.pos, 5.0);
     return c;
   }
   // A keeper controls the ball: its velocity is his last hold kick, so chase where it is, and from afar the keeper
   // himself (the ball moves around him from cycle to cycle).
   if (keeper_dist <= kHeldReach * wm.kickable_distance() && keeper_dist < my_dist) {
-    c.body = charge_at(wm, my_dist > kChargeHolderFrom_m ? holder : ball.pos);
+    c.body = skills::charge_at(wm, my_dist > kChargeHolderFrom_m ? holder : ball.pos);
     return c;
   }
-  c.body = intercept_close(wm);
-  if (c.body.kind == BodyCommand::Kind::kNone) c.body = intercept(wm);
+  c.body = skills::intercept_close(wm);
+  if (c.body.kind == BodyCommand::Kind::kNone) c.body = skills::intercept(wm);
   return c;
 }
 

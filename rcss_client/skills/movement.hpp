@@ -1,45 +1,37 @@
-// Movement skills: turn_to (a point or direction, inertia at speed), go_to_point (turn then dash), intercept.
+// Movement skills: turn_to_point, go_to_point (braking and backing up), the interception search, intercept,
+// intercept_close, charge_at, and the neck moment toward a point.
 #pragma once
 
-#include <optional>
-
-#include "rcss_client/skills/command.hpp"
+#include "rcss_client/skills/body_command.hpp"
 #include "rcss_client/world/world_model.hpp"
 
 namespace rcss::client::skills {
 
-/// A (turn) that points the body at field direction `dir_deg`, the moment scaled by 1 + inertia_moment * speed
-/// (clamped to the server's moment range, so a large angle at speed takes several turns).
-cmd::Turn turn_to_angle(const WorldModel& wm, double dir_deg);
-/// A (turn) that points the body at `target` (m) as seen from where self will be after this cycle's drift.
-cmd::Turn turn_to_point(const WorldModel& wm, Vec2 target);
+/// Turns the body toward `target` (m) as seen from self's next position; none when already within `tolerance_deg`.
+BodyCommand turn_to_point(const WorldModel& wm, Vec2 target, double tolerance_deg = 0.5);
+/// Turns toward `target` when more than `turn_threshold_deg` off, else dashes; none within `stop_within_m`.
+/// With `back_up_within_m` > 0 (and a server allowing negative dashes) backs up to points that close behind.
+/// When negative dashes are allowed it brakes before a big turn at speed (a turn at speed hardly turns).
+BodyCommand go_to_point(const WorldModel& wm, Vec2 target, double stop_within_m, double turn_threshold_deg = 7.0,
+                        double back_up_within_m = 0.0);
 
-/// How go_to_point moves.
-struct GoToOptions {
-  double tolerance_m = 0.5;         ///< within this of the target: nothing to do
-  double turn_threshold_deg = 7.0;  ///< turn first when the body is more than this off the target direction
-  double max_power = 100.0;         ///< dash power cap
-};
+/// Cycles a player at `pos` needs to reach the ball's predicted path (no kick), capped at `horizon`;
+/// `speed_m_per_cycle` its running speed, `lag_cycles` cycles lost accelerating or turning.
+int cycles_to_ball(const WorldModel& wm, Vec2 pos, double speed_m_per_cycle, int lag_cycles, int horizon = 60);
+/// The point (m) where self meets the ball's predicted path first; `cycles` (if given) gets when (at most 60).
+Vec2 self_intercept_point(const WorldModel& wm, int* cycles = nullptr);
+/// Runs to where self first meets the ball (backing up to points within `back_up_within_m` behind).
+BodyCommand intercept(const WorldModel& wm, double back_up_within_m = 0.0);
 
-/// One command towards `target`: a turn when the body is off by more than the threshold, else a dash whose
-/// power brings self at most onto the target (slowing near it). nullopt when already within the tolerance.
-std::optional<Command> go_to_point(const WorldModel& wm, Vec2 target, const GoToOptions& options = {});
+/// The close interception of a ball nearly in reach: a dash along the body line that leaves the ball in reach after
+/// the next step (running into it is allowed), else a turn after which one dash reaches it; none when neither works.
+BodyCommand intercept_close(const WorldModel& wm);
 
-/// Where and when self can first reach the ball.
-struct InterceptPlan {
-  bool reachable = false;  ///< false when the ball is unknown or out of reach within max_cycles
-  int cycles = 0;          ///< cycles from now until self can have the ball within its kickable distance
-  Vec2 point;              ///< predicted ball position at that cycle, m
-};
+/// Runs straight at `target` (a ball an opponent controls, whose velocity says nothing about where it will be),
+/// turning only when the body line misses it; running into it is allowed.
+BodyCommand charge_at(const WorldModel& wm, Vec2 target);
 
-/// Cycles a player of type `t` at `pos` with body `body_deg`, velocity `vel` and effort needs to come within
-/// `reach_m` of `target` (one turn if the body is off, then full dashes). Large (1000) when beyond 100 cycles.
-int cycles_to_reach(const protocol::ServerParams& sp, const protocol::PlayerType& t, Vec2 pos, Vec2 vel,
-                    double body_deg, double effort, Vec2 target, double reach_m);
-
-/// The earliest cycle at which self reaches the ball's predicted path (ball_decay), searching up to max_cycles.
-InterceptPlan plan_intercept(const WorldModel& wm, int max_cycles = 50);
-/// The command that moves self to the intercept point (nullopt when the ball is kickable or unreachable).
-std::optional<Command> intercept(const WorldModel& wm, int max_cycles = 50);
+/// Neck moment (deg) that turns the head toward `target`, within the neck's range.
+double neck_toward(const WorldModel& wm, Vec2 target);
 
 }  // namespace rcss::client::skills

@@ -1,10 +1,11 @@
 // bench_client: decode + world-model update of a real 360-degree keepaway see (classic players' game), a full cycle,
-// and the skills (intercept, multi-kick pass, hold) on a warmed-up world model.
+// and the skills (intercept, pass kick, hold) on a warmed-up world model.
 #include <benchmark/benchmark.h>
 
 #include <fstream>
 #include <stdexcept>
 #include <string>
+#include <vector>
 
 #include "rcss_client/protocol/decoder.hpp"
 #include "rcss_client/skills/skills.hpp"
@@ -116,20 +117,21 @@ client::WorldModel skill_world(protocol::Vec2 ball, protocol::Vec2 ball_vel) {
 
 void BM_Intercept(benchmark::State& state) {
   const auto wm = skill_world({8.0, 4.0}, {-0.5, 0.6});
-  for (auto _ : state) benchmark::DoNotOptimize(client::skills::intercept(wm));
+  for (auto _ : state) benchmark::DoNotOptimize(client::skills::intercept(wm, 6.0));
 }
 BENCHMARK(BM_Intercept);
 
-void BM_KickToPointMultiKick(benchmark::State& state) {
+void BM_KickToPoint(benchmark::State& state) {
   const auto wm = skill_world({-0.9, 0.3}, {});
   const protocol::Vec2 target = wm.self().pos + protocol::Vec2{20.0, 5.0};
   for (auto _ : state) benchmark::DoNotOptimize(client::skills::kick_to_point(wm, target, 1.2));
 }
-BENCHMARK(BM_KickToPointMultiKick);
+BENCHMARK(BM_KickToPoint);
 
 void BM_HoldBall(benchmark::State& state) {
   const auto wm = skill_world({0.6, 0.3}, {0.1, 0.0});
-  for (auto _ : state) benchmark::DoNotOptimize(client::skills::hold_ball(wm));
+  const std::vector<protocol::Vec2> opponents{wm.self().pos + protocol::Vec2{2.0, 0.5}};
+  for (auto _ : state) benchmark::DoNotOptimize(client::skills::hold_ball(wm, opponents, {10.0, 10.0}));
 }
 BENCHMARK(BM_HoldBall);
 

@@ -1,7 +1,10 @@
-// Skill numbers: kick power model, one and multi-kick passes reaching the wanted velocity, hold, turn, go-to, intercept.
+// Skill numbers: the kick power model, kick_to_point, hold_ball's side rules, turn_to_point with inertia, go_to_point
+// (arriving, backing up), the interception counts, intercept, intercept_close, charge_at, neck_toward, commands.
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <optional>
+#include <vector>
 
 #include "rcss_client/skills/skills.hpp"
 #include "rcss_client/world/physics.hpp"
@@ -10,6 +13,7 @@ namespace rcss::client {
 namespace {
 
 using protocol::Vec2;
+using skills::BodyCommand;
 
 WorldModel make_world(Vec2 me, double body_deg, Vec2 ball, Vec2 ball_vel = {}) {
   WorldModel wm("Keepers");
@@ -31,15 +35,23 @@ WorldModel make_world(Vec2 me, double body_deg, Vec2 ball, Vec2 ball_vel = {}) {
   return wm;
 }
 
-/// Applies a kick to the model's ball with rcssserver's rules (no noise) and steps the ball and self one cycle.
-void apply_kick(WorldModel& wm, const cmd::Kick& k) {
+/// Applies a body command with rcssserver's rules (no noise) and steps self and the ball one cycle.
+void apply(WorldModel& wm, const BodyCommand& c) {
   const auto& sp = wm.server_params();
-  BallState b = wm.ball();
-  const Vec2 accel = physics::kick_accel(sp, wm.self_type(), wm.self().pos, wm.self().body_deg, b.pos, k.power, k.dir_deg);
-  physics::step_object(b.pos, b.vel, accel, sp.ball_accel_max, sp.ball_speed_max, sp.ball_decay);
-  wm.set_ball(b);
+  const auto& t = wm.self_type();
   SelfState s = wm.self();
-  physics::step_object(s.pos, s.vel, {}, sp.player_accel_max, wm.self_type().player_speed_max, wm.self_type().player_decay);
+  BallState b = wm.ball();
+  Vec2 self_accel, ball_accel;
+  if (c.kind == BodyCommand::Kind::kKick) {
+    ball_accel = physics::kick_accel(sp, t, s.pos, s.body_deg, b.pos, c.power, c.dir_deg);
+  } else if (c.kind == BodyCommand::Kind::kTurn) {
+    s.body_deg = protocol::normalize_deg(s.body_deg + physics::turn_actual_deg(sp, t, c.dir_deg, s.vel.norm()));
+  } else if (c.kind == BodyCommand::Kind::kDash) {
+    self_accel = physics::dash_accel(sp, t, c.power, 0.0, s.body_deg, s.effort);
+  }
+  physics::step_object(b.pos, b.vel, ball_accel, sp.ball_accel_max, sp.ball_speed_max, sp.ball_decay);
+  physics::step_object(s.pos, s.vel, self_accel, sp.player_accel_max, t.player_speed_max, t.player_decay);
+  wm.set_ball(b);
   wm.set_self(s);
 }
 
@@ -62,114 +74,232 @@ TEST(ClientKickPower, PenaltiesFollowRcssserver) {
 
 TEST(ClientKickToPoint, OneKickWhenItCan) {
   WorldModel wm = make_world({0, 0}, 0.0, {0.5, 0.0});
-  const Vec2 target{10.0, 0.0};
-  const auto plan = skills::plan_kick_to_point(wm, target, 1.2);
-  ASSERT_TRUE(plan);
-  EXPECT_EQ(plan->kicks, 1);
-  apply_kick(wm, plan->kick);
+  bool reached = false;
+  const BodyCommand c = skills::kick_to_point(wm, {10.0, 0.0}, 1.2, &reached);
+  EXPECT_TRUE(reached);
+  ASSERT_EQ(c.kind, BodyCommand::Kind::kKick);
+  apply(wm, c);
   // First speed for the 9.5 m from the ball ending at 1.2: 1.2 + 9.5 * 0.06 = 1.77 m/cycle.
   EXPECT_NEAR(wm.ball().vel.norm() / 0.94, 1.77, 1e-6);
   EXPECT_NEAR(wm.ball().vel.dir_deg(), 0.0, 1e-6);
 }
 
-TEST(ClientKickToPoint, MultiKickReachesTheWantedVelocity) {
-  // Ball behind the player at the edge of the kickable area: one kick gives at most 2.7 * 0.5ish, far from 2.4.
+TEST(ClientKickToPoint, BallBehindTakesAFullKickAndSaysItFellShort) {
+  // Ball behind at the edge of the kickable area: one kick gives about 1.4 m/cycle, the pass needs about 2.4.
   WorldModel wm = make_world({0, 0}, 0.0, {-0.95, 0.2});
-  const Vec2 target{25.0, 5.0};
-  const double end_speed = 1.2;
-  EXPECT_LT(skills::max_kick_accel(wm), 1.6);  // the pass needs about 2.7
-  int kicks = 0;
-  std::optional<skills::KickPlan> plan;
-  while ((plan = skills::plan_kick_to_point(wm, target, end_speed)) && kicks < 4) {
-    ++kicks;
-    const bool last = plan->kicks == 1;
-    const Vec2 want = plan->velocity;
-    apply_kick(wm, plan->kick);
-    if (last) {
-      EXPECT_LT((wm.ball().vel / 0.94 - want).norm(), 0.02);
-      break;
-    }
-    ASSERT_TRUE(wm.ball_kickable()) << "kick " << kicks << " lost the ball";
-  }
-  EXPECT_GE(kicks, 2);
-  EXPECT_LE(kicks, 3);
-  // The ball now heads at the target with about the speed that makes it arrive at end_speed.
-  const Vec2 to = target - wm.ball().pos;
-  EXPECT_LT(protocol::angle_diff_deg(wm.ball().vel.dir_deg(), to.dir_deg()), 2.0);
-  const double need = end_speed + to.norm() * (1.0 - 0.94);
-  EXPECT_NEAR(wm.ball().vel.norm(), need, 0.1);
+  bool reached = true;
+  const BodyCommand c = skills::kick_to_point(wm, {25.0, 5.0}, 1.2, &reached);
+  EXPECT_FALSE(reached);
+  ASSERT_EQ(c.kind, BodyCommand::Kind::kKick);
+  EXPECT_DOUBLE_EQ(c.power, 100.0);
+  apply(wm, c);
+  // The kick still heads toward the target: its direction from the ball (about 10.8 deg).
+  EXPECT_NEAR(wm.ball().vel.dir_deg(), (Vec2{25.0, 5.0} - Vec2{-0.95, 0.2}).dir_deg(), 1e-6);
+  EXPECT_LT(wm.ball().vel.norm() / 0.94, 2.0);
 }
 
-TEST(ClientHoldBall, KeepsTheBallAwayFromTheTaker) {
-  WorldModel wm = make_world({0, 0}, 0.0, {0.6, 0.3}, {0.1, 0.0});
-  PlayerState taker;
-  taker.side = protocol::Side::kRight;
-  taker.unum = 1;
-  taker.pos = {2.0, 0.0};
-  taker.conf = 1.0;
-  wm.set_player(taker);
-  for (int i = 0; i < 5; ++i) {
-    const auto c = skills::hold_ball(wm);
-    ASSERT_TRUE(c);
-    apply_kick(wm, std::get<cmd::Kick>(*c));
-    ASSERT_TRUE(wm.ball_kickable());
+TEST(ClientKickToVelocity, StopsARollingBall) {
+  WorldModel wm = make_world({0, 0}, 0.0, {0.6, 0.0}, {0.5, 0.3});
+  bool reached = false;
+  const BodyCommand c = skills::kick_to_velocity(wm, {0.0, 0.0}, &reached);
+  EXPECT_TRUE(reached);
+  apply(wm, c);
+  EXPECT_NEAR(wm.ball().vel.norm(), 0.0, 1e-9);
+  EXPECT_NEAR(wm.ball().pos.dist({0.6, 0.0}), 0.0, 1e-9);
+}
+
+/// A keeper at the origin facing `body_deg` with a resting ball 0.7 m ahead and an opponent 2 m behind it (-x).
+WorldModel holding(double body_deg, std::optional<double> taker_body_deg) {
+  WorldModel wm = make_world({0.0, 0.0}, body_deg, {0.7, 0.0});
+  PlayerState t;
+  t.side = protocol::Side::kRight;
+  t.unum = 1;
+  t.pos = {-2.0, 0.0};
+  t.conf = 1.0;
+  t.body_known = taker_body_deg.has_value();
+  t.body_deg = taker_body_deg.value_or(0.0);
+  wm.set_player(t);
+  return wm;
+}
+
+/// Where the ball is one step after the command (no noise), m.
+Vec2 ball_after(const WorldModel& wm, const BodyCommand& c) {
+  EXPECT_EQ(c.kind, BodyCommand::Kind::kKick);
+  const Vec2 a = physics::kick_accel(wm.server_params(), wm.self_type(), wm.self().pos, wm.self().body_deg,
+                                                   wm.ball().pos, c.power, c.dir_deg);
+  return wm.ball().pos + a;
+}
+
+TEST(ClientHoldBall, BallGoesToTheSideTheOpponentIsNotHeadingFor) {
+  const std::vector<Vec2> takers{{-2.0, 0.0}};
+  // Away from the opponent is +x (0 deg). An opponent heading toward +y (90 deg) gets the ball put at -45 deg (y < 0).
+  {
+    const WorldModel wm = holding(0.0, 90.0);
+    const Vec2 b = ball_after(wm, skills::hold_ball(wm, takers));
+    EXPECT_NEAR(b.dist({0.0, 0.0}), 0.875, 0.05);
+    EXPECT_LT(b.y, -0.5);
   }
-  EXPECT_NEAR(wm.ball().pos.dist(wm.self().pos), skills::hold_distance(wm), 0.15);
-  EXPECT_LT(wm.ball().pos.x, -0.5);  // on the far side from the taker at +x
+  // Heading toward -y: the ball goes to +45 deg.
+  {
+    const WorldModel wm = holding(0.0, -90.0);
+    const Vec2 b = ball_after(wm, skills::hold_ball(wm, takers));
+    EXPECT_GT(b.y, 0.5);
+  }
+  // Body unseen: the side the own body faces (body at +30 deg -> +45 deg).
+  {
+    const WorldModel wm = holding(30.0, std::nullopt);
+    const Vec2 b = ball_after(wm, skills::hold_ball(wm, takers));
+    EXPECT_GT(b.y, 0.5);
+  }
+}
+
+TEST(ClientHoldBall, OpponentFurtherThanFiveMetresFromTheBallIsIgnored) {
+  const WorldModel wm = holding(0.0, 90.0);
+  const std::vector<Vec2> far{{-4.5, 0.0}};  // 4.5 m from the keeper but 5.2 m from the ball
+  const BodyCommand c = skills::hold_ball(wm, far);
+  // No opponent counts: the ball stays ahead of the body (kept where it is or put straight ahead).
+  ASSERT_EQ(c.kind, BodyCommand::Kind::kKick);
+  EXPECT_NEAR(ball_after(wm, c).y, 0.0, 0.05);
+}
+
+TEST(ClientSelfIntercept, CountsTheCyclesSpentAccelerating) {
+  // At rest facing a resting ball 2.5 m ahead: 1.52 m to cover beyond the reach; full dashes from rest cover
+  // 0.6, 1.44, 2.38 m (accelerate 0.6, move, decay 0.4), so three cycles, not the two a 1 m/cycle run would give.
+  WorldModel wm = holding(0.0, std::nullopt);
+  BallState b = wm.ball();
+  b.pos = {2.5, 0.0};
+  wm.set_ball(b);
+  int cycles = -1;
+  const Vec2 p = skills::self_intercept_point(wm, &cycles);
+  EXPECT_EQ(cycles, 3);
+  EXPECT_LT(p.dist({2.5, 0.0}), 1e-9);
+}
+
+TEST(ClientHoldBall, AvoidsHoldPointsNearTheBoxEdge) {
+  const std::vector<Vec2> takers{{-2.0, 0.0}};
+  const WorldModel wm = holding(0.0, 90.0);
+  // The preferred point (0.62, -0.62) is 2.38 m inside a box of half width 3 m: kept.
+  EXPECT_LT(ball_after(wm, skills::hold_ball(wm, takers, {10.0, 3.0})).y, -0.5);
+  // Half width 1.5 m: both 45-degree points are 0.88 m from the edge, straight away (0.875, 0) is 1.5 m: taken.
+  const Vec2 b = ball_after(wm, skills::hold_ball(wm, takers, {10.0, 1.5}));
+  EXPECT_NEAR(b.y, 0.0, 0.05);
+  EXPECT_NEAR(b.x, 0.875, 0.05);
+}
+
+TEST(ClientCyclesToBall, LagThenSpeedAndTheHorizonCap) {
+  const WorldModel wm = make_world({0, 0}, 0.0, {5.0, 0.0});
+  // 5 m less the reach 0.9 x 1.085 leaves 4.02 m: at 1 m/cycle after one cycle of lag, 6 cycles.
+  EXPECT_EQ(skills::cycles_to_ball(wm, {0.0, 0.0}, 1.0, 1), 6);
+  EXPECT_EQ(skills::cycles_to_ball(wm, {0.0, 0.0}, 1.0, 0), 5);
+  EXPECT_EQ(skills::cycles_to_ball(wm, {4.5, 0.0}, 1.0, 1), 0);  // already in reach
+  EXPECT_EQ(skills::cycles_to_ball(wm, {-40.0, 0.0}, 1.0, 1, 10), 10);
+}
+
+/// Where self is one step after a dash of `power` along the body (no noise), m.
+Vec2 self_after_dash(const WorldModel& wm, double power) {
+  Vec2 pos = wm.self().pos, vel = wm.self().vel;
+  physics::step_object(
+      pos, vel, physics::dash_accel(wm.server_params(), wm.self_type(), power, 0.0, wm.self().body_deg, 1.0),
+      wm.server_params().player_accel_max, wm.self_type().player_speed_max, wm.self_type().player_decay);
+  return pos;
+}
+
+TEST(ClientChargeAt, DashesWhileTheTargetIsInTheLaneAndTurnsOtherwise) {
+  const WorldModel wm = holding(0.0, std::nullopt);
+  // 3 m ahead, 0.4 m off the body line (inside half the kickable distance): a full dash, no turn.
+  const BodyCommand run = skills::charge_at(wm, {3.0, 0.4});
+  ASSERT_EQ(run.kind, BodyCommand::Kind::kDash);
+  EXPECT_DOUBLE_EQ(run.power, 100.0);
+  // 3 m ahead but 1.5 m to the side: turn toward it (26.6 deg at rest).
+  const BodyCommand turn = skills::charge_at(wm, {3.0, 1.5});
+  ASSERT_EQ(turn.kind, BodyCommand::Kind::kTurn);
+  EXPECT_NEAR(turn.dir_deg, 26.57, 0.05);
+  // Behind: turn, never a backward dash.
+  EXPECT_EQ(skills::charge_at(wm, {-3.0, 0.0}).kind, BodyCommand::Kind::kTurn);
+}
+
+TEST(ClientInterceptClose, OneDashPutsANearBallInReachAndAFarOneIsLeftToTheInterceptor) {
+  WorldModel wm = holding(0.0, std::nullopt);
+  BallState b = wm.ball();
+  b.pos = {1.6, 0.1};  // just out of reach ahead
+  wm.set_ball(b);
+  const BodyCommand c = skills::intercept_close(wm);
+  ASSERT_EQ(c.kind, BodyCommand::Kind::kDash);
+  const double d = self_after_dash(wm, c.power).dist(b.pos);
+  EXPECT_LT(d, 0.95 * wm.kickable_distance());
+  EXPECT_GT(d, wm.self_type().player_size + wm.server_params().ball_size);  // stops in front, not on the ball
+  b.pos = {4.0, 0.0};  // two dashes away: not a close interception
+  wm.set_ball(b);
+  EXPECT_EQ(skills::intercept_close(wm).kind, BodyCommand::Kind::kNone);
 }
 
 TEST(ClientTurnTo, AccountsForInertiaAtSpeed) {
   WorldModel wm = make_world({0, 0}, 0.0, {5, 5});
-  EXPECT_NEAR(skills::turn_to_angle(wm, 30.0).moment_deg, 30.0, 1e-9);
+  EXPECT_NEAR(skills::turn_to_point(wm, Vec2::polar_deg(5.0, 30.0)).dir_deg, 30.0, 1e-9);
+  EXPECT_EQ(skills::turn_to_point(wm, Vec2::polar_deg(5.0, 0.3)).kind, BodyCommand::Kind::kNone);  // within 0.5 deg
+  EXPECT_EQ(skills::turn_to_point(wm, Vec2::polar_deg(5.0, 3.0), 5.0).kind, BodyCommand::Kind::kNone);
   SelfState s = wm.self();
   s.vel = {0.2, 0.0};
   wm.set_self(s);
-  EXPECT_NEAR(skills::turn_to_angle(wm, 30.0).moment_deg, 30.0 * (1.0 + 5.0 * 0.2), 1e-9);
-  EXPECT_NEAR(skills::turn_to_angle(wm, 120.0).moment_deg, 180.0, 1e-9);  // clamped to maxmoment
-  EXPECT_NEAR(skills::turn_to_angle(wm, -190.0).moment_deg, 180.0, 1e-9);  // -190 is +170 the short way
-}
-
-/// Steps self with rcssserver's dash and turn rules (no noise).
-void apply_move(WorldModel& wm, const Command& c) {
-  const auto& sp = wm.server_params();
-  const auto& t = wm.self_type();
-  SelfState s = wm.self();
-  Vec2 accel;
-  if (const auto* turn = std::get_if<cmd::Turn>(&c)) s.body_deg = protocol::normalize_deg(s.body_deg + physics::turn_actual_deg(sp, t, turn->moment_deg, s.vel.norm()));
-  if (const auto* d = std::get_if<cmd::Dash>(&c)) accel = physics::dash_accel(sp, t, d->power, d->dir_deg, s.body_deg, s.effort);
-  physics::step_object(s.pos, s.vel, accel, sp.player_accel_max, t.player_speed_max, t.player_decay);
-  wm.set_self(s);
-  BallState b = wm.ball();
-  physics::step_object(b.pos, b.vel, {}, sp.ball_accel_max, sp.ball_speed_max, sp.ball_decay);
-  wm.set_ball(b);
+  const Vec2 next{0.2, 0.0};  // seen from where the drift puts self
+  const BodyCommand t = skills::turn_to_point(wm, next + Vec2::polar_deg(5.0, 30.0));
+  ASSERT_EQ(t.kind, BodyCommand::Kind::kTurn);
+  EXPECT_NEAR(t.dir_deg, 30.0 * (1.0 + 5.0 * 0.2), 1e-9);
+  EXPECT_NEAR(skills::turn_to_point(wm, next + Vec2::polar_deg(5.0, 120.0)).dir_deg, 180.0, 1e-9);  // maxmoment
 }
 
 TEST(ClientGoToPoint, ArrivesAndStopsWithinTolerance) {
   WorldModel wm = make_world({0, 0}, 90.0, {30, 30});
   const Vec2 target{8.0, 3.0};
   int steps = 0;
-  while (auto c = skills::go_to_point(wm, target)) {
-    apply_move(wm, *c);
+  for (BodyCommand c; (c = skills::go_to_point(wm, target, 0.5)).kind != BodyCommand::Kind::kNone;) {
+    apply(wm, c);
     ASSERT_LT(++steps, 40);
   }
   EXPECT_LE(wm.self().pos.dist(target), 0.5);
   EXPECT_GE(steps, 8);  // 8.5 m at about 1 m/cycle plus a turn
 }
 
+TEST(ClientGoToPoint, BacksUpToPointsCloseBehind) {
+  const WorldModel wm = make_world({0, 0}, 0.0, {30, 30});
+  ASSERT_LT(wm.server_params().min_dash_power, 0.0);
+  const BodyCommand back = skills::go_to_point(wm, {-2.0, 0.0}, 0.3, 7.0, 6.0);
+  ASSERT_EQ(back.kind, BodyCommand::Kind::kDash);
+  EXPECT_LT(back.power, 0.0);
+  // Without backing up it turns round first.
+  EXPECT_EQ(skills::go_to_point(wm, {-2.0, 0.0}, 0.3).kind, BodyCommand::Kind::kTurn);
+}
+
 TEST(ClientIntercept, ReachesAMovingBallAboutWhenPlanned) {
   WorldModel wm = make_world({0, 0}, 0.0, {10.0, 5.0}, {-0.6, 0.4});
-  const auto plan = skills::plan_intercept(wm);
-  ASSERT_TRUE(plan.reachable);
-  EXPECT_GT(plan.cycles, 3);
+  int planned = -1;
+  skills::self_intercept_point(wm, &planned);
+  EXPECT_GT(planned, 3);
+  EXPECT_LT(planned, 60);
   int steps = 0;
   while (!wm.ball_kickable() && steps < 60) {
-    const auto c = skills::intercept(wm);
-    ASSERT_TRUE(c);
-    apply_move(wm, *c);
+    apply(wm, skills::intercept(wm));
     ++steps;
   }
   EXPECT_TRUE(wm.ball_kickable());
-  EXPECT_LE(steps, plan.cycles + 3);
+  EXPECT_LE(steps, planned + 3);
+}
+
+TEST(ClientNeckToward, RelativeMomentWithinTheNeckRange) {
+  WorldModel wm = make_world({0, 0}, 0.0, {5, 5});
+  EXPECT_NEAR(skills::neck_toward(wm, Vec2::polar_deg(5.0, 120.0)), 90.0, 1e-9);  // maxneckang
+  SelfState s = wm.self();
+  s.neck_deg = 30.0;
+  wm.set_self(s);
+  EXPECT_NEAR(skills::neck_toward(wm, Vec2::polar_deg(5.0, 45.0)), 15.0, 1e-9);
+  EXPECT_NEAR(skills::neck_toward(wm, Vec2::polar_deg(5.0, -120.0)), -120.0, 1e-9);  // to minneckang -90
+}
+
+TEST(ClientBodyCommand, ToThePlayerClientsCommand) {
+  EXPECT_FALSE(skills::to_command(BodyCommand::none()));
+  EXPECT_EQ(commands_text({*skills::to_command(BodyCommand::dash(-40.5))}), "(dash -40.5)");
+  EXPECT_EQ(commands_text({*skills::to_command(BodyCommand::turn(30.0))}), "(turn 30)");
+  EXPECT_EQ(commands_text({*skills::to_command(BodyCommand::kick(80.0, -30.25))}), "(kick 80 -30.25)");
 }
 
 TEST(ClientCommand, TextAsRcssserverParsesIt) {
