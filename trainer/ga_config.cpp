@@ -58,6 +58,7 @@ nlohmann::json to_json(const GaConfig& c) {
                         {"elite", c.elite},
                         {"init-genes", c.init_genes},
                         {"init-sigma", c.init_sigma},
+                        {"common-seeds", c.common_seeds},
                         {"roulette-window", c.roulette_window},
                         {"gene-min", c.bounds.lo},
                         {"gene-max", c.bounds.hi},
@@ -85,6 +86,7 @@ GaConfig ga_config_from_json(const nlohmann::json& j, GaConfig c) {
       else if (key == "elite") c.elite = value.get<int>();
       else if (key == "init-genes") c.init_genes = value.get<std::vector<double>>();
       else if (key == "init-sigma") c.init_sigma = value.get<double>();
+      else if (key == "common-seeds") c.common_seeds = value.get<bool>();
       else if (key == "roulette-window") c.roulette_window = value.get<bool>();
       else if (key == "gene-min") c.bounds.lo = value.get<double>();
       else if (key == "gene-max") c.bounds.hi = value.get<double>();

@@ -30,6 +30,9 @@ struct GaConfig {
   /// Individual 0 is the network itself, the others add Gaussian noise of `init_sigma` to every gene (--init-policy)
   std::vector<double> init_genes;
   double init_sigma = 0.1;         ///< (--init-sigma)
+  /// An extension: every evaluation of one batch (a generation, a re-measurement) uses the same seed, and the
+  /// in-process evaluator pairs episodes, so chromosomes are compared on the same episodes (--common-seeds)
+  bool common_seeds = false;
   /// Roulette weights: true = fitness minus the generation's minimum ("windowing": real selection pressure when
   /// all durations are similar, e.g. 10..15 s); false = raw fitness as in the thesis (--no-roulette-window)
   bool roulette_window = true;

@@ -88,6 +88,9 @@ int main(int argc, char** argv) {
                                               "(same layout and input scaling as the trainer's; default: random genes)");
   app.add_option("--init-sigma", ga.init_sigma, "std. dev. of the noise added to --init-policy's genes")
       ->capture_default_str();
+  app.add_flag("--common-seeds", ga.common_seeds, "an extension: one evaluation seed per batch and, in-process, "
+                                                 "paired episodes (each reseeded from the seed), so chromosomes "
+                                                 "are compared on the same episodes");
   app.add_option("--elite", ga.elite, "elitism (an extension; 0 = the thesis): the best N of the best list go into "
                                       "every new generation unchanged")->capture_default_str();
   app.add_flag("--roulette-window,!--no-roulette-window", ga.roulette_window,
@@ -196,12 +199,14 @@ int main(int argc, char** argv) {
     }
     spec.evaluator.process.jobs = jobs;
     if (spec.evaluator.kind == "inprocess") {
-      spec.evaluator_factory = [](const trainer::EvaluatorSettings& s, const trainer::GenomeLayout& layout,
+      const bool paired = spec.ga.common_seeds;
+      spec.evaluator_factory = [paired](const trainer::EvaluatorSettings& s, const trainer::GenomeLayout& layout,
                                   std::shared_ptr<spdlog::logger> logger) -> std::unique_ptr<trainer::Evaluator> {
         trainer::inprocess::InProcessEvaluatorOptions o;
         o.layout = layout;
         o.jobs = s.process.jobs;
         o.server_args = s.process.server_args;
+        o.paired_episodes = paired;
         return std::make_unique<trainer::inprocess::InProcessEvaluator>(o, std::move(logger));
       };
     }

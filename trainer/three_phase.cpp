@@ -27,11 +27,12 @@ void ThreePhaseGa::evaluate_(std::vector<Individual*> inds, int episodes, const 
   if (inds.empty()) return;
   std::vector<EvalRequest> requests;
   requests.reserve(inds.size());
+  const std::uint64_t common = config_.common_seeds ? state.streams.evaluation() : 0;
   for (Individual* ind : inds) {
     EvalRequest r;
     r.genome = &ind->genome;
     r.episodes = episodes;
-    r.seed = state.streams.evaluation();
+    r.seed = config_.common_seeds ? common : state.streams.evaluation();
     r.label = "g" + std::to_string(row.generation) + "-id" + std::to_string(ind->id) + "-" + tag;
     requests.push_back(std::move(r));
   }

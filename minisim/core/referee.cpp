@@ -76,6 +76,7 @@ void Simulation::keepaway_count() {
 void Simulation::keepaway_reset() {
   const ServerParams& sp = params_.server;
   KeepawayState& k = state_.keepaway;
+  if (episode_reseed_) streams_ = RandomStreams(*episode_reseed_ + 0x9e3779b97f4a7c15ULL * static_cast<std::uint64_t>(k.episode));
   auto& rng = streams_.referee;
   const double hl = sp.keepaway_length * 0.5, hw = sp.keepaway_width * 0.5;
   int slot = k.keepers > 0 ? std::uniform_int_distribution<int>(0, k.keepers - 1)(rng) : 0;

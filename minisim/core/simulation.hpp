@@ -116,6 +116,9 @@ class Simulation {
   void set_episode_log(std::shared_ptr<EpisodeLog> log) { episode_log_ = std::move(log); }
   /// Number of keepaway episodes ended so far.
   int episodes_ended() const { return episodes_ended_; }
+  /// Paired episodes (an extension for training): with a base seed, every keepaway reset first reseeds all random
+  /// streams from (base, episode number), so episode k starts and draws the same whatever happened before it.
+  void set_episode_reseed(std::optional<std::uint64_t> base) { episode_reseed_ = base; }
 
  private:
   void apply_commands(std::span<const PlayerCommands> commands);
@@ -136,6 +139,7 @@ class Simulation {
   const MatchParams& params_;
   std::shared_ptr<spdlog::logger> logger_;
   RandomStreams streams_;
+  std::optional<std::uint64_t> episode_reseed_;
   WorldState state_;
   std::string team_left_, team_right_;
   std::vector<std::uint8_t> order_;  ///< player ids in command order

@@ -44,6 +44,7 @@ Server::Server(const MatchParams& params, std::uint64_t seed, ServerOptions opti
     : params_(params), options_(options), outbox_(outbox), log_(std::move(logger)) {
   if (!log_) log_ = std::make_shared<spdlog::logger>("minisim.server", std::make_shared<spdlog::sinks::null_sink_mt>());
   sim_ = std::make_unique<Simulation>(params_, seed, log_);
+  sim_->set_episode_reseed(options_.episode_reseed);
   text_.reserve(4096);
 }
 

@@ -4,6 +4,7 @@
 
 #include <cstdint>
 #include <memory>
+#include <optional>
 #include <string>
 #include <string_view>
 #include <unordered_map>
@@ -39,6 +40,7 @@ struct ServerOptions {
   std::int64_t synch_timeout_ms = 1250; ///< synchronous mode: a cycle goes on without a client after this (ms)
   int absent_after_missed = 20;         ///< consecutive missed cycles after which a silent client is not waited for
   std::int64_t idle_cycle_ms = 100;     ///< synchronous mode with nobody connected before kick-off: cycle period (ms)
+  std::optional<std::uint64_t> episode_reseed;  ///< paired episodes (Simulation::set_episode_reseed); none: off
 };
 
 /// Counters for logs, tests and benchmarks.

@@ -6,6 +6,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <set>
 #include <spdlog/sinks/null_sink.h>
 
 #include "trainer/fake_evaluator.hpp"
@@ -223,6 +224,24 @@ TEST(ThreePhaseGa, InitialPopulationAroundAGivenNetwork) {
   }
   c.init_genes.resize(5);  // not the layout's gene count
   EXPECT_THROW(c.validate(), std::invalid_argument);
+}
+
+TEST(ThreePhaseGa, CommonSeedsGiveOneSeedPerBatch) {
+  for (const bool common : {false, true}) {
+    GaConfig c = small_config();
+    c.common_seeds = common;
+    RecordingEvaluator ev;
+    ThreePhaseGa ga(c, ev, quiet());
+    GaState s = ga.initial_state();
+    ga.step(s);
+    ga.step(s);
+    for (const auto& batch : ev.batches) {
+      std::set<std::uint64_t> seeds;
+      for (const auto& r : batch) seeds.insert(r.seed);
+      if (common) EXPECT_EQ(seeds.size(), 1u);
+      else EXPECT_EQ(seeds.size(), batch.size());
+    }
+  }
 }
 
 TEST(ThreePhaseGa, BreedKeepsBoundsAndPopulationSize) {

@@ -29,6 +29,7 @@ EvalResult InProcessEvaluator::evaluate_one(const EvalRequest& request) const {
   try {
     const auto file = std::make_shared<const keepaway::PolicyFile>(genome_to_policy(options_.layout, *request.genome));
     MatchOptions mo;
+    mo.paired_episodes = options_.paired_episodes;
     mo.setup.keepers = options_.layout.keepers;
     mo.setup.takers = options_.layout.takers;
     mo.setup.seed = request.seed;

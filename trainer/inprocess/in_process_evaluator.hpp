@@ -19,6 +19,7 @@ struct InProcessEvaluatorOptions {
   int jobs = 1;                          ///< matches in parallel (threads), 1..256
   std::vector<std::string> server_args;  ///< extra server::name=value tokens, after the classic set-up
   double cycle_s = 0.1;                  ///< duration of one simulator cycle, s
+  bool paired_episodes = false;          ///< MatchOptions::paired_episodes for every match
 };
 
 /// Plays each request as one InProcessMatch seeded with request.seed; keepers use the genome's network (no

@@ -63,6 +63,7 @@ InProcessMatch::InProcessMatch(MatchOptions options)
   outbox_ = std::make_unique<QueueOutbox>(static_cast<std::size_t>(players));
   minisim::server::ServerOptions so;
   so.max_episodes = 0;  // run() decides when to stop
+  if (options_.paired_episodes) so.episode_reseed = match_stream_seed(s.seed, "episodes");
   server_ = std::make_unique<minisim::server::Server>(params_, match_stream_seed(s.seed, "server"), so, *outbox_, log);
   kwy_log_ = std::make_shared<minisim::EpisodeLog>(kwy_stream_);
   server_->set_episode_log(kwy_log_);

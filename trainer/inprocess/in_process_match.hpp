@@ -41,6 +41,7 @@ struct MatchOptions {
   long max_cycles = 0;                      ///< safety cap on server steps (0: 20000 + 5000 per episode)
   std::string kwy_path;                     ///< also write the .kwy log here (empty: none)
   int join_cycles = 0;                      ///< server cycles run after each player joins, before the next (0: none)
+  bool paired_episodes = false;             ///< reseed the server at every episode from the match seed (see minisim)
   std::shared_ptr<spdlog::logger> logger;   ///< server and agent logs (null: silent)
 };
 

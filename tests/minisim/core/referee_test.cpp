@@ -187,3 +187,35 @@ TEST(EpisodeLog, FileNameFollowsTheKeepawayLogParameters) {
 
 }  // namespace
 }  // namespace minisim
+
+namespace minisim {
+namespace {
+
+/// Positions of every player after the episode-2 reset of a fresh keepaway match with base reseed `base` (none: off),
+/// having first drawn `burn` numbers from the physics and referee streams (as a different episode 1 would).
+std::vector<Vec2> positions_after_second_reset(std::optional<std::uint64_t> base, int burn) {
+  const MatchParams mp = test::make_params(true, true);
+  Simulation sim(mp, 42);
+  sim.set_episode_reseed(base);
+  test::add_keepaway_players(sim);
+  EXPECT_TRUE(sim.apply_trainer(trainer_cmd::Start{}));
+  for (int i = 0; i < burn; ++i) {
+    sim.streams().physics();
+    sim.streams().referee();
+  }
+  EXPECT_TRUE(sim.apply_trainer(trainer_cmd::MoveBall{{9.5, 0.0}, Vec2{1.0, 0.0}}));
+  EXPECT_TRUE(sim.step({}).episode_end);
+  std::vector<Vec2> out;
+  for (const auto& p : sim.state().players) out.push_back(p.pos);
+  return out;
+}
+
+TEST(KeepawayPairedEpisodes, AResetReseedsSoEpisodeKStartsTheSameWhateverCameBefore) {
+  EXPECT_EQ(positions_after_second_reset(7, 0), positions_after_second_reset(7, 13));
+  EXPECT_NE(positions_after_second_reset(7, 0), positions_after_second_reset(8, 0));
+  // Off (rcssserver's behaviour): what came before changes the draw.
+  EXPECT_NE(positions_after_second_reset(std::nullopt, 0), positions_after_second_reset(std::nullopt, 13));
+}
+
+}  // namespace
+}  // namespace minisim
