@@ -49,17 +49,13 @@ void encode_sense_body(const BodySensation& s, int version, std::string& out) {
   w.lit(s.view_quality == ViewQuality::kLow ? "low " : "high ");
   w.lit(width_name(s.view_width));
   w.lit(") (stamina ");
-  w.num(s.stamina);
-  w.ch(' ');
-  w.num(s.effort);
+  w.nums(s.stamina, s.effort);
   if (version >= 13) {
     w.ch(' ');
     w.num(s.capacity);
   }
   w.lit(") (speed ");
-  w.num(s.speed_amount);
-  w.ch(' ');
-  w.num(std::rint(s.speed_dir_deg));
+  w.nums(s.speed_amount, std::rint(s.speed_dir_deg));
   w.lit(") (head_angle ");
   w.num(std::rint(s.head_angle_deg));
   w.ch(')');
@@ -77,9 +73,7 @@ void encode_sense_body(const BodySensation& s, int version, std::string& out) {
   w.lit(") (expires ");
   w.integer(s.arm.expires);
   w.lit(") (target ");
-  w.num(s.arm.target_dist);
-  w.ch(' ');
-  w.num(std::rint(s.arm.target_dir_deg));
+  w.nums(s.arm.target_dist, std::rint(s.arm.target_dir_deg));
   w.lit(") (count ");
   w.integer(s.arm.count);
   w.lit(")) (focus (target ");
@@ -131,28 +125,20 @@ void encode_see(const VisualSensation& s, int version, std::string& out) {
       w.lit(lm.name);
       w.lit(") ");
     }
-    w.num(l.dist);
-    w.ch(' ');
-    w.num(std::rint(l.dir_deg));
+    w.nums(l.dist, std::rint(l.dir_deg));
     if (!l.behind && l.dist_chg && l.dir_chg_deg) {
       w.ch(' ');
-      w.num(*l.dist_chg);
-      w.ch(' ');
-      w.num(*l.dir_chg_deg);
+      w.nums(*l.dist_chg, *l.dir_chg_deg);
     }
     w.ch(')');
   }
   if (s.ball) {
     const auto& b = *s.ball;
     w.lit(b.behind ? " ((B) " : " ((b) ");
-    w.num(b.dist);
-    w.ch(' ');
-    w.num(std::rint(b.dir_deg));
+    w.nums(b.dist, std::rint(b.dir_deg));
     if (!b.behind && b.dist_chg && b.dir_chg_deg) {
       w.ch(' ');
-      w.num(*b.dist_chg);
-      w.ch(' ');
-      w.num(*b.dir_chg_deg);
+      w.nums(*b.dist_chg, *b.dir_chg_deg);
     }
     w.ch(')');
   }
@@ -172,20 +158,14 @@ void encode_see(const VisualSensation& s, int version, std::string& out) {
       }
       w.lit(") ");
     }
-    w.num(p.dist);
-    w.ch(' ');
-    w.num(std::rint(p.dir_deg));
+    w.nums(p.dist, std::rint(p.dir_deg));
     if (!p.behind) {
       if (p.dist_chg && p.dir_chg_deg) {
         w.ch(' ');
-        w.num(*p.dist_chg);
-        w.ch(' ');
-        w.num(*p.dir_chg_deg);
+        w.nums(*p.dist_chg, *p.dir_chg_deg);
         if (p.body_dir_deg && p.head_dir_deg) {
           w.ch(' ');
-          w.num(std::rint(*p.body_dir_deg));
-          w.ch(' ');
-          w.num(std::rint(*p.head_dir_deg));
+          w.nums(std::rint(*p.body_dir_deg), std::rint(*p.head_dir_deg));
         }
       }
       if (p.point_dir_deg) {
@@ -201,9 +181,7 @@ void encode_see(const VisualSensation& s, int version, std::string& out) {
     w.lit(" ((");
     w.lit(rp::field_lines()[l.which].name);
     w.lit(") ");
-    w.num(l.dist);
-    w.ch(' ');
-    w.num(std::rint(l.dir_deg));
+    w.nums(l.dist, std::rint(l.dir_deg));
     w.ch(')');
   }
   w.ch(')');

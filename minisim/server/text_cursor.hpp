@@ -36,6 +36,12 @@ class TextCursor {
   void ch(char c) { *p_++ = c; }
   /// A number as "%g" writes it.
   void num(double v) { p_ = rcss::protocol::format_g6(v, p_); }
+  /// Two numbers as "%g %g".
+  void nums(double a, double b) {
+    num(a);
+    ch(' ');
+    num(b);
+  }
   /// An integer in decimal.
   void integer(int v) { p_ = std::to_chars(p_, p_ + 16, v).ptr; }
   /// " (NAME VALUE)", a sense_body counter.

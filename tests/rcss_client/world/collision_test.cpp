@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include "rcss_client/world/world_model.hpp"
+#include "tests/rcss_client/world/world_test_support.hpp"
 
 namespace rcss::client {
 namespace {
@@ -11,11 +12,7 @@ using protocol::Vec2;
 
 /// A keeper at rest at the origin facing +x and a ball 1 m ahead coming straight at him at 1.5 m/cycle.
 WorldModel ball_arriving() {
-  WorldModel wm("Keepers");
-  protocol::InitReply init;
-  init.side = protocol::Side::kLeft;
-  init.unum = 1;
-  wm.on_init(init);
+  WorldModel wm = test::keeper_model();
   protocol::SenseBody sb;
   sb.time = 1;
   wm.on_sense_body(sb);

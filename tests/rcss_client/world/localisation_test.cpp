@@ -4,9 +4,9 @@
 #include <cmath>
 
 #include "rcss_client/protocol/decoder.hpp"
-#include "rcss_client/protocol/landmarks.hpp"
 #include "rcss_client/world/localisation.hpp"
 #include "rcss_client/world/world_model.hpp"
+#include "tests/rcss_client/world/world_test_support.hpp"
 
 namespace rcss::client {
 namespace {
@@ -16,22 +16,8 @@ using protocol::See;
 using protocol::SeenLine;
 using protocol::Vec2;
 
-/// A see of every landmark within `range` m of a player at `pos` with head `head_deg`, 360-degree vision,
-/// distances rounded to 0.1 m and directions to 1 degree, as the server quantises them.
-See make_see(Vec2 pos, double head_deg, double range = 60.0) {
-  See see;
-  const auto table = protocol::landmarks();
-  for (std::size_t i = 0; i < table.size(); ++i) {
-    const Vec2 rel = table[i].pos - pos;
-    if (rel.norm() > range) continue;
-    protocol::SeenLandmark lm;
-    lm.id = static_cast<protocol::LandmarkId>(i);
-    lm.dist = std::round(rel.norm() * 10.0) / 10.0;
-    lm.dir_deg = std::round(normalize_deg(rel.dir_deg() - head_deg));
-    see.landmarks.push_back(lm);
-  }
-  return see;
-}
+/// The landmarks around `pos` (see world_test_support.hpp).
+See make_see(Vec2 pos, double head_deg, double range = 60.0) { return test::landmarks_seen_from(pos, head_deg, range); }
 
 TEST(ClientLocalisation, LineGivesTheHeadDirection) {
   // Facing the bottom line (y = +34) squarely reads as a 90-degree line: head = +90.
@@ -96,11 +82,7 @@ TEST(ClientLocalisation, RealSeeMatchesTheTrainer) {
 }
 
 TEST(ClientWorldModel, TracksBallAndPlayersFromASee) {
-  WorldModel wm("Keepers");
-  protocol::InitReply init;
-  init.side = protocol::Side::kLeft;
-  init.unum = 1;
-  wm.on_init(init);
+  WorldModel wm = test::keeper_model();
   protocol::SenseBody sb;
   wm.on_sense_body(sb);
   const Vec2 me{-5.0, 3.0};
@@ -156,11 +138,7 @@ TEST(ClientWorldModel, TracksBallAndPlayersFromASee) {
 }
 
 TEST(ClientWorldModel, PredictsOwnDashAndTurn) {
-  WorldModel wm("Keepers");
-  protocol::InitReply init;
-  init.side = protocol::Side::kLeft;
-  init.unum = 1;
-  wm.on_init(init);
+  WorldModel wm = test::keeper_model();
   protocol::SenseBody sb;
   wm.on_sense_body(sb);
   SelfState s = wm.self();

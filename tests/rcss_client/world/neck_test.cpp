@@ -5,8 +5,8 @@
 #include <cmath>
 
 #include "rcss_client/protocol/geometry.hpp"
-#include "rcss_client/protocol/landmarks.hpp"
 #include "rcss_client/world/world_model.hpp"
+#include "tests/rcss_client/world/world_test_support.hpp"
 
 namespace rcss::client {
 namespace {
@@ -19,17 +19,7 @@ using protocol::Vec2;
 /// A see from `pos` with the head (body + neck) at `head_deg`, 360-degree vision: every flag within 60 m and the
 /// line the line of sight crosses, quantised to 0.1 m and whole degrees as rcssserver sends them.
 See see_from(Vec2 pos, double head_deg) {
-  See see;
-  const auto table = protocol::landmarks();
-  for (std::size_t i = 0; i < table.size(); ++i) {
-    const Vec2 rel = table[i].pos - pos;
-    if (rel.norm() > 60.0) continue;
-    protocol::SeenLandmark lm;
-    lm.id = static_cast<protocol::LandmarkId>(i);
-    lm.dist = std::round(rel.norm() * 10.0) / 10.0;
-    lm.dir_deg = std::round(normalize_deg(rel.dir_deg() - head_deg));
-    see.landmarks.push_back(lm);
-  }
+  See see = test::landmarks_seen_from(pos, head_deg);
   struct Line {
     SeenLine::Which which;
     double normal_deg, to_line_m;
@@ -64,11 +54,7 @@ protocol::SeenBall seen_ball(Vec2 self, double head_deg, Vec2 ball) {
 }
 
 WorldModel started_model() {
-  WorldModel wm("Keepers");
-  protocol::InitReply init;
-  init.side = protocol::Side::kLeft;
-  init.unum = 1;
-  wm.on_init(init);
+  WorldModel wm = test::keeper_model();
   protocol::ServerParams sp;
   sp.visible_angle = 360.0;
   wm.on_server_params(sp);
