@@ -48,6 +48,7 @@ nlohmann::json to_json(const GaConfig& c) {
                         {"population", c.population},
                         {"mutation-rate", c.mutation_rate},
                         {"mutation-sigma", c.mutation_sigma},
+                        {"mutation-distribution", mutation_distribution_name(c.mutation_distribution)},
                         {"crossover-rate", c.crossover_rate},
                         {"nb", c.episodes_best},
                         {"nd", c.episodes_generation},
@@ -65,7 +66,8 @@ nlohmann::json to_json(const GaConfig& c) {
                         {"keepers", c.layout.keepers},
                         {"takers", c.layout.takers},
                         {"hidden", c.layout.hidden_sizes},
-                        {"biases", c.layout.biases}};
+                        {"biases", c.layout.biases},
+                        {"shared-network", c.layout.shared}};
 }
 
 GaConfig ga_config_from_json(const nlohmann::json& j, GaConfig c) {
@@ -76,7 +78,9 @@ GaConfig ga_config_from_json(const nlohmann::json& j, GaConfig c) {
       else if (key == "population") c.population = value.get<int>();
       else if (key == "mutation-rate") c.mutation_rate = value.get<double>();
       else if (key == "mutation-sigma") c.mutation_sigma = value.get<double>();
-      else if (key == "crossover-rate") c.crossover_rate = value.get<double>();
+      else if (key == "mutation-distribution") {
+        c.mutation_distribution = mutation_distribution_from_name(value.get<std::string>());
+      } else if (key == "crossover-rate") c.crossover_rate = value.get<double>();
       else if (key == "nb") c.episodes_best = value.get<int>();
       else if (key == "nd") c.episodes_generation = value.get<int>();
       else if (key == "na") c.episodes_final = value.get<int>();
@@ -94,6 +98,7 @@ GaConfig ga_config_from_json(const nlohmann::json& j, GaConfig c) {
       else if (key == "takers") c.layout.takers = value.get<int>();
       else if (key == "hidden") c.layout.hidden_sizes = value.get<std::vector<int>>();
       else if (key == "biases") c.layout.biases = value.get<bool>();
+      else if (key == "shared-network") c.layout.shared = value.get<bool>();
       else throw std::invalid_argument("unknown GA parameter \"" + key + "\"");
     }
   } catch (const nlohmann::json::exception& e) {

@@ -7,6 +7,7 @@
 #include <nlohmann/json.hpp>
 
 #include "trainer/genome.hpp"
+#include "trainer/operators.hpp"
 
 namespace trainer {
 
@@ -15,7 +16,9 @@ struct GaConfig {
   std::uint64_t seed = 1;          ///< master seed of every GA random stream
   int population = 50;             ///< chromosomes per generation (--population)
   double mutation_rate = 0.1;      ///< per-gene mutation probability (--mutation-rate)
-  double mutation_sigma = 0.2;     ///< standard deviation of the Gaussian perturbation, gene units (--mutation-sigma)
+  double mutation_sigma = 0.2;     ///< scale of the mutation step (Gaussian: its std. dev.), gene units (--mutation-sigma)
+  /// Step distribution, an extension: Gaussian (the default) or heavy-tailed Cauchy (--mutation-distribution)
+  MutationDistribution mutation_distribution = MutationDistribution::kGaussian;
   double crossover_rate = 0.5;     ///< probability a parent pair is crossed (--crossover-rate)
   int episodes_best = 50;          ///< N_B: episodes for pre-evolution and best-list re-evaluation (--nb)
   int episodes_generation = 10;    ///< N_D: episodes per chromosome per generation (--nd)

@@ -3,6 +3,7 @@
 // Chromosome layout: for keeper uniform 1..n in order, for each dense layer in order (inputs -> hidden... ->
 // outputs), the weight matrix row-major (row r = weights into output unit r, `inputs` numbers per row), followed by
 // the layer's biases when biases are evolved. 3v2 with no hidden layer and no biases: 3 x (3 x 13) = 117 genes.
+// With a shared network (an extension) the chromosome is one keeper's network, used by every keeper: 39 genes.
 #pragma once
 
 #include <cstddef>
@@ -30,6 +31,7 @@ struct GenomeLayout {
   int takers = 2;                 ///< t
   std::vector<int> hidden_sizes;  ///< hidden layer widths (empty: a single linear layer)
   bool biases = false;            ///< biases are genes too (otherwise fixed at 0)
+  bool shared = false;            ///< one network for every keeper (an extension; the thesis: one per keeper)
   bool operator==(const GenomeLayout&) const = default;
 
   /// Network inputs: 4n + 2t - 3.
@@ -41,7 +43,9 @@ struct GenomeLayout {
   /// Genes of one keeper's network.
   std::size_t genes_per_keeper() const;
   /// Genes of the whole chromosome.
-  std::size_t gene_count() const { return genes_per_keeper() * static_cast<std::size_t>(keepers); }
+  std::size_t gene_count() const {
+    return genes_per_keeper() * static_cast<std::size_t>(shared ? 1 : keepers);
+  }
 };
 
 /// A genome of `count` genes drawn uniformly within bounds.

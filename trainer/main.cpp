@@ -72,7 +72,13 @@ int main(int argc, char** argv) {
   app.add_option("--jobs", jobs, "matches in parallel (default: number of cores)")->capture_default_str();
   app.add_option("--population", ga.population, "chromosomes per generation")->capture_default_str();
   app.add_option("--mutation-rate", ga.mutation_rate, "per-gene mutation probability")->capture_default_str();
-  app.add_option("--mutation-sigma", ga.mutation_sigma, "std. dev. of the Gaussian mutation (gene units)")
+  app.add_option("--mutation-sigma", ga.mutation_sigma, "scale of the mutation step, gene units (Gaussian: its std. "
+                                                       "dev.; Cauchy: its half-width)")
+      ->capture_default_str();
+  std::string mutation_distribution = "gaussian";
+  app.add_option("--mutation-distribution", mutation_distribution,
+                 "gaussian (the default) or cauchy (an extension: heavy-tailed steps, mostly about sigma, sometimes "
+                 "far larger)")
       ->capture_default_str();
   app.add_option("--crossover-rate", ga.crossover_rate, "probability a parent pair is crossed")->capture_default_str();
   app.add_option("--nb", ga.episodes_best, "N_B: episodes for pre-evolution and best-list re-evaluation")
@@ -102,6 +108,8 @@ int main(int argc, char** argv) {
   app.add_option("--takers", ga.layout.takers, "takers (t)")->capture_default_str();
   app.add_option("--hidden", ga.layout.hidden_sizes, "hidden layer widths (none: a linear network)");
   app.add_flag("--biases", ga.layout.biases, "evolve biases too (default: weights only, 117 genes for 3v2)");
+  app.add_flag("--shared-network", ga.layout.shared, "an extension: one network that every keeper uses (39 genes for "
+                                                    "3v2, 42 with --biases; default: one per keeper, as the thesis)");
   app.add_option("--evaluator", ev.kind, "inprocess (matches in this process, deterministic), process (matches as processes) or fake (a function of "
                  "the genes, for tests)")
       ->capture_default_str();
@@ -150,6 +158,11 @@ int main(int argc, char** argv) {
     if (kickoff_mode == trainer::Kickoff::kHeld && rcssserver) {
       throw CLI::ValidationError("--kickoff held needs minisim: rcssserver waits at most 1.25 s for a trainer's "
                                  "(done), so it cannot hold the clock (use --kickoff trainer or server)");
+    }
+    try {
+      ga.mutation_distribution = trainer::mutation_distribution_from_name(mutation_distribution);
+    } catch (const std::invalid_argument& e) {
+      throw CLI::ValidationError(e.what());
     }
     if (jobs < 1 || jobs > 256) throw CLI::ValidationError("--jobs " + std::to_string(jobs) + " is out of range (1..256)");
     if (stop_after < -1) throw CLI::ValidationError("--stop-after-generation must be >= 0");

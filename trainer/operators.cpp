@@ -1,4 +1,4 @@
-// Roulette-wheel selection, one-point crossover and Gaussian mutation; every draw from the caller's stream.
+// Roulette-wheel selection, one-point crossover and Gaussian or Cauchy mutation; every draw from the caller's stream.
 #include "trainer/operators.hpp"
 
 #include <algorithm>
@@ -46,17 +46,42 @@ std::size_t one_point_crossover(const Genome& a, const Genome& b, double rate, s
   return cut;
 }
 
-std::size_t mutate_gaussian(Genome& genome, double rate, double sigma, const GeneBounds& bounds,
-                            std::mt19937_64& rng) {
+namespace {
+
+/// Each gene with probability `rate` gets `step(rng)` added, clamped to bounds; returns how many were mutated.
+template <typename Step>
+std::size_t mutate_with(Genome& genome, double rate, Step step, const GeneBounds& bounds, std::mt19937_64& rng) {
   std::uniform_real_distribution<double> uniform(0.0, 1.0);
-  std::normal_distribution<double> normal(0.0, sigma);
   std::size_t mutated = 0;
   for (double& g : genome.genes) {
     if (!(uniform(rng) < rate)) continue;
-    g = std::clamp(g + normal(rng), bounds.lo, bounds.hi);
+    g = std::clamp(g + step(rng), bounds.lo, bounds.hi);
     ++mutated;
   }
   return mutated;
+}
+
+}  // namespace
+
+std::size_t mutate_gaussian(Genome& genome, double rate, double sigma, const GeneBounds& bounds,
+                            std::mt19937_64& rng) {
+  return mutate_with(genome, rate, std::normal_distribution<double>(0.0, sigma), bounds, rng);
+}
+
+MutationDistribution mutation_distribution_from_name(const std::string& name) {
+  if (name == "gaussian") return MutationDistribution::kGaussian;
+  if (name == "cauchy") return MutationDistribution::kCauchy;
+  throw std::invalid_argument("--mutation-distribution " + name + " is not known (allowed: gaussian, cauchy)");
+}
+
+std::string mutation_distribution_name(MutationDistribution d) {
+  return d == MutationDistribution::kCauchy ? "cauchy" : "gaussian";
+}
+
+std::size_t mutate(Genome& genome, MutationDistribution distribution, double rate, double sigma,
+                   const GeneBounds& bounds, std::mt19937_64& rng) {
+  if (distribution == MutationDistribution::kGaussian) return mutate_gaussian(genome, rate, sigma, bounds, rng);
+  return mutate_with(genome, rate, std::cauchy_distribution<double>(0.0, sigma), bounds, rng);
 }
 
 }  // namespace trainer

@@ -32,6 +32,7 @@ keepaway::PolicyFile genome_to_policy(const GenomeLayout& layout, const Genome& 
   policy.provenance = std::move(provenance);
   std::size_t g = 0;
   for (int k = 1; k <= layout.keepers; ++k) {
+    if (layout.shared) g = 0;  // every keeper reads the same genes
     keepaway::KeeperBlock block;
     block.uniform = k;
     for (std::size_t l = 0; l + 1 < policy.layer_sizes.size(); ++l) {
@@ -63,12 +64,23 @@ Genome policy_to_genome(const GenomeLayout& layout, const keepaway::PolicyFile& 
     throw std::invalid_argument("policy shape does not match the trainer's network layout");
   }
   Genome genome;
+  std::vector<double> first_block;
   for (int k = 1; k <= layout.keepers; ++k) {
     const keepaway::KeeperBlock* block = policy.block_for(k);
     if (block == nullptr) throw std::invalid_argument("policy has no block for keeper " + std::to_string(k));
+    std::vector<double> genes;
     for (const keepaway::DenseLayer& layer : block->layers) {
-      genome.genes.insert(genome.genes.end(), layer.weights.begin(), layer.weights.end());
-      if (layout.biases) genome.genes.insert(genome.genes.end(), layer.biases.begin(), layer.biases.end());
+      genes.insert(genes.end(), layer.weights.begin(), layer.weights.end());
+      if (layout.biases) genes.insert(genes.end(), layer.biases.begin(), layer.biases.end());
+    }
+    if (!layout.shared) {
+      genome.genes.insert(genome.genes.end(), genes.begin(), genes.end());
+    } else if (k == 1) {
+      first_block = genes;
+      genome.genes = genes;
+    } else if (genes != first_block) {
+      throw std::invalid_argument("keeper " + std::to_string(k) + "'s network differs from keeper 1's, so the policy "
+                                  "is not one shared network");
     }
   }
   if (genome.genes.size() != layout.gene_count()) throw std::invalid_argument("policy has the wrong gene count");

@@ -79,8 +79,8 @@ Population ThreePhaseGa::breed(const Population& parents, GaState& state, int ge
     Individual cb;
     one_point_crossover(a.genome, b.genome, config_.crossover_rate, state.streams.crossover, ca.genome, cb.genome);
     for (Individual* c : {&ca, &cb}) {
-      mutate_gaussian(c->genome, config_.mutation_rate, config_.mutation_sigma, config_.bounds,
-                      state.streams.mutation);
+      mutate(c->genome, config_.mutation_distribution, config_.mutation_rate, config_.mutation_sigma,
+             config_.bounds, state.streams.mutation);
       c->born = generation;
     }
     ca.id = state.next_id++;

@@ -31,7 +31,7 @@ class ThreePhaseGa {
   /// Steps until done (or until `stop` returns true after a step); calls `after_step` after each.
   void evolve(GaState& state, const StepCallback& after_step = {}, const std::function<bool()>& stop = {});
 
-  /// Children of one generation bred from `parents` (roulette, one-point crossover, Gaussian mutation).
+  /// Children of one generation bred from `parents` (roulette, one-point crossover, Gaussian or Cauchy mutation).
   Population breed(const Population& parents, GaState& state, int generation) const;
   /// Winner of post-evolution (state.final_scores.front()); throws std::logic_error before it ran.
   static const Individual& result(const GaState& state);

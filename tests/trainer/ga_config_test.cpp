@@ -63,7 +63,10 @@ TEST(GaConfig, JsonRoundTripAndUnknownKeys) {
   c.layout.hidden_sizes = {4};
   c.layout.biases = true;
   c.elite = 2;
+  c.mutation_distribution = MutationDistribution::kCauchy;
+  c.layout.shared = true;
   EXPECT_EQ(ga_config_from_json(to_json(c)), c);
+  EXPECT_THROW(ga_config_from_json(nlohmann::json{{"mutation-distribution", "uniform"}}), std::invalid_argument);
   EXPECT_THROW(ga_config_from_json(nlohmann::json{{"popluation", 3}}), std::invalid_argument);
   EXPECT_THROW(ga_config_from_json(nlohmann::json{{"population", "many"}}), std::invalid_argument);
 }
@@ -79,6 +82,8 @@ TEST(GenomeLayout, GeneCounts) {
   GenomeLayout four{4, 3, {}, false};
   EXPECT_EQ(four.inputs(), 19);
   EXPECT_EQ(four.gene_count(), 4u * 19u * 4u);
+  four.shared = true;
+  EXPECT_EQ(four.gene_count(), 19u * 4u);
 }
 
 }  // namespace

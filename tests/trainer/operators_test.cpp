@@ -1,8 +1,9 @@
-// Tests of roulette-wheel selection, one-point crossover and Gaussian mutation with fixed seeds.
+// Tests of roulette-wheel selection, one-point crossover and Gaussian and Cauchy mutation with fixed seeds.
 #include "trainer/operators.hpp"
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <array>
 #include <vector>
 
@@ -139,4 +140,49 @@ TEST(MutateGaussian, ClampsToBounds) {
 }
 
 }  // namespace
+
+TEST(MutateCauchy, MostlySmallStepsWithAHeavyTail) {
+  std::mt19937_64 rng(7);
+  const GeneBounds wide{-1e9, 1e9};
+  Genome cauchy;
+  cauchy.genes.assign(20000, 0.0);
+  EXPECT_EQ(mutate(cauchy, MutationDistribution::kCauchy, 1.0, 0.1, wide, rng), 20000u);
+  Genome gauss;
+  gauss.genes.assign(20000, 0.0);
+  EXPECT_EQ(mutate(gauss, MutationDistribution::kGaussian, 1.0, 0.1, wide, rng), 20000u);
+  const auto count_over = [](const Genome& g, double a) {
+    return std::count_if(g.genes.begin(), g.genes.end(), [a](double x) { return std::abs(x) > a; });
+  };
+  // Cauchy(0, s): P(|x| > s) = 1/2 and P(|x| > 20 s) = 2/pi atan(1/20) = 3.2 %; a Gaussian of the same scale
+  // never steps 20 sigma.
+  EXPECT_NEAR(static_cast<double>(count_over(cauchy, 0.1)) / 20000.0, 0.5, 0.02);
+  EXPECT_NEAR(static_cast<double>(count_over(cauchy, 2.0)) / 20000.0, 0.0318, 0.005);
+  EXPECT_EQ(count_over(gauss, 2.0), 0);
+}
+
+TEST(MutateCauchy, RespectsRateAndBounds) {
+  std::mt19937_64 rng(8);
+  Genome g;
+  g.genes.assign(5000, 0.0);
+  const std::size_t n = mutate(g, MutationDistribution::kCauchy, 0.1, 1.0, {-2.0, 2.0}, rng);
+  EXPECT_NEAR(static_cast<double>(n) / 5000.0, 0.1, 0.015);
+  EXPECT_EQ(static_cast<std::size_t>(std::count_if(g.genes.begin(), g.genes.end(), [](double x) { return x != 0.0; })), n);
+  for (const double x : g.genes) {
+    EXPECT_GE(x, -2.0);
+    EXPECT_LE(x, 2.0);
+  }
+}
+
+TEST(MutationDistribution, NamesRoundTripAndUnknownNamesAreRejected) {
+  EXPECT_EQ(mutation_distribution_from_name("cauchy"), MutationDistribution::kCauchy);
+  EXPECT_EQ(mutation_distribution_from_name(mutation_distribution_name(MutationDistribution::kGaussian)),
+            MutationDistribution::kGaussian);
+  try {
+    (void)mutation_distribution_from_name("uniform");
+    ADD_FAILURE() << "no throw";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("uniform"), std::string::npos);
+  }
+}
+
 }  // namespace trainer

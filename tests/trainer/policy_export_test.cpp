@@ -1,4 +1,4 @@
-// Tests of genome -> policy file mapping: gene order, biases, scaling, and a save/load round trip.
+// Tests of genome -> policy file mapping: gene order, biases, scaling, a shared network, a save/load round trip.
 #include "trainer/policy_export.hpp"
 
 #include <gtest/gtest.h>
@@ -53,6 +53,32 @@ TEST(PolicyExport, BiasesAndHiddenLayersRoundTripThroughAFile) {
   EXPECT_EQ(loaded.provenance.trainer_seed, std::optional<std::uint64_t>(5));
   EXPECT_EQ(policy_to_genome(layout, loaded), g);
   EXPECT_DOUBLE_EQ(loaded.block_for(1)->layers.at(0).biases.at(0), 52 / 1000.0);  // after 13 x 4 weights
+}
+
+TEST(PolicyExport, ASharedNetworkIsOneBlockOfGenesThatEveryKeeperUses) {
+  GenomeLayout layout;
+  layout.biases = true;
+  layout.shared = true;
+  ASSERT_EQ(layout.gene_count(), 42u);
+  const Genome g = numbered(42);
+  const keepaway::PolicyFile p = genome_to_policy(layout, g);
+  ASSERT_EQ(p.blocks.size(), 3u);
+  for (int k = 1; k <= 3; ++k) {
+    const auto& layer = p.block_for(k)->layers.at(0);
+    EXPECT_DOUBLE_EQ(layer.weights.at(3), 3 / 1000.0) << "keeper " << k;
+    EXPECT_DOUBLE_EQ(layer.biases.at(0), 39 / 1000.0) << "keeper " << k;
+  }
+  EXPECT_EQ(policy_to_genome(layout, p), g);
+
+  GenomeLayout separate = layout;
+  separate.shared = false;
+  keepaway::PolicyFile differs = genome_to_policy(separate, numbered(separate.gene_count()));
+  try {
+    (void)policy_to_genome(layout, differs);
+    ADD_FAILURE() << "keepers with different networks were read as one shared network";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("keeper 2"), std::string::npos) << e.what();
+  }
 }
 
 }  // namespace

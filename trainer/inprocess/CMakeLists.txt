@@ -11,3 +11,6 @@ target_link_libraries(keepaway_inprocess PUBLIC ka_options trainer_core minisim_
 
 # The trainer executable offers --evaluator inprocess (its default).
 target_link_libraries(trainer PRIVATE keepaway_inprocess)
+
+add_executable(evaluate_policy evaluate_policy_main.cpp)
+target_link_libraries(evaluate_policy PRIVATE keepaway_inprocess CLI11::CLI11)

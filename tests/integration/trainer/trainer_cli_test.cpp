@@ -93,10 +93,40 @@ TEST_F(TrainerCli, HelpAndUsageErrors) {
   EXPECT_NE(output().find("allowed: held, trainer, server"), std::string::npos) << output();
   EXPECT_EQ(run({"--out", (root_ / "x").string(), "--evaluator", "process", "--rcssserver", "--kickoff", "held"}), 2);
   EXPECT_NE(output().find("--kickoff held needs minisim"), std::string::npos) << output();
+  EXPECT_EQ(run({"--out", (root_ / "x").string(), "--mutation-distribution", "uniform"}), 2);
+  EXPECT_NE(output().find("allowed: gaussian, cauchy"), std::string::npos) << output();
   EXPECT_FALSE(fs::exists(root_ / "x"));
   EXPECT_EQ(run({"--population", "6"}), 2);  // neither --out nor --resume
   EXPECT_EQ(run({"--resume", (root_ / "nothing").string()}), 1);
   EXPECT_NE(output().find("no checkpoint"), std::string::npos) << output();
+}
+
+TEST_F(TrainerCli, ASharedNetworkRunWritesOneNetworkForEveryKeeper) {
+  const fs::path out = root_ / "shared";
+  const std::vector<std::string> common{"--seed", "5", "--biases", "--shared-network", "--population", "4",
+                                        "--generations", "1", "--nb", "2", "--nd", "1", "--na", "2", "--best-list", "2",
+                                        "--jobs", "2", "--mutation-distribution", "cauchy", "--plot-script", ""};
+  std::vector<std::string> args{"--out", out.string()};
+  args.insert(args.end(), common.begin(), common.end());
+  ASSERT_EQ(run(args), 0) << output();
+  const keepaway::PolicyFile policy = keepaway::load_policy_file(out / "best_policy.json");
+  ASSERT_EQ(policy.blocks.size(), 3u);
+  EXPECT_EQ(policy.block_for(2)->layers.at(0).weights, policy.block_for(1)->layers.at(0).weights);
+  EXPECT_EQ(policy.block_for(3)->layers.at(0).biases, policy.block_for(1)->layers.at(0).biases);
+  const auto checkpoint = nlohmann::json::parse(slurp(out / "checkpoint.json"));
+  EXPECT_NE(checkpoint.dump().find("\"shared-network\":true"), std::string::npos);
+  EXPECT_NE(checkpoint.dump().find("\"mutation-distribution\":\"cauchy\""), std::string::npos);
+
+  // A policy whose keepers differ cannot start a shared-network run: the message says why.
+  const fs::path separate = root_ / "separate";
+  ASSERT_EQ(run({"--out", separate.string(), "--seed", "6", "--biases", "--population", "2", "--generations", "0",
+                 "--nb", "1", "--na", "1", "--best-list", "1", "--jobs", "1", "--plot-script", ""}),
+            0)
+      << output();
+  args = {"--out", (root_ / "from_separate").string(), "--init-policy", (separate / "best_policy.json").string()};
+  args.insert(args.end(), common.begin(), common.end());
+  EXPECT_EQ(run(args), 2);
+  EXPECT_NE(output().find("not one shared network"), std::string::npos) << output();
 }
 
 TEST_F(TrainerCli, EndToEndWithAFakeServer) {

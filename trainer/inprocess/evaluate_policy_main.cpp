@@ -1,0 +1,137 @@
+// evaluate_policy: mean episode duration of keeper policies over in-process matches (fast, deterministic per seed).
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <fstream>
+#include <iostream>
+#include <sstream>
+#include <thread>
+
+#include <CLI/CLI.hpp>
+#include <spdlog/spdlog.h>
+
+#include "keepaway_agent/policy.hpp"
+#include "trainer/inprocess/in_process_match.hpp"
+#include "trainer/match_seeds.hpp"
+#include "trainer/parallel_requests.hpp"
+
+namespace {
+
+/// Episodes per match: fixed, so a result depends on --seed and --episodes but not on --jobs.
+constexpr int kEpisodesPerMatch = 50;
+
+struct Summary {
+  double mean = 0, std = 0, ci95 = 0;
+};
+
+Summary summarise(const std::vector<double>& d) {
+  Summary s;
+  if (d.empty()) return s;
+  double sum = 0;
+  for (double x : d) sum += x;
+  s.mean = sum / static_cast<double>(d.size());
+  if (d.size() > 1) {
+    double ss = 0;
+    for (double x : d) ss += (x - s.mean) * (x - s.mean);
+    s.std = std::sqrt(ss / static_cast<double>(d.size() - 1));
+    s.ci95 = 1.96 * s.std / std::sqrt(static_cast<double>(d.size()));
+  }
+  return s;
+}
+
+std::vector<std::string> split_commas(const std::string& s) {
+  std::vector<std::string> out;
+  std::stringstream in(s);
+  for (std::string part; std::getline(in, part, ',');) {
+    if (!part.empty()) out.push_back(part);
+  }
+  return out;
+}
+
+/// Durations (s) of `episodes` episodes with the keepers playing `spec`, in matches seeded from `seed`.
+std::vector<double> play(const std::string& spec, int episodes, std::uint64_t seed, int jobs, int keepers, int takers,
+                         const std::vector<std::string>& server_args) {
+  const int matches = (episodes + kEpisodesPerMatch - 1) / kEpisodesPerMatch;
+  std::vector<std::vector<double>> per_match(static_cast<std::size_t>(matches));
+  trainer::run_requests_in_parallel(static_cast<std::size_t>(matches), jobs, [&](std::size_t m) {
+    trainer::inprocess::MatchOptions mo;
+    mo.setup.keepers = keepers;
+    mo.setup.takers = takers;
+    mo.setup.seed = trainer::match_stream_seed(seed, "evaluate" + std::to_string(m));
+    mo.setup.server_args = server_args;
+    mo.keeper_policy = [spec, keepers, takers](int unum) { return keepaway::make_policy(spec, keepers, takers, unum); };
+    trainer::inprocess::InProcessMatch match(std::move(mo));
+    const int n = std::min(kEpisodesPerMatch, episodes - static_cast<int>(m) * kEpisodesPerMatch);
+    const auto& records = match.run(n);
+    for (int e = 0; e < n; ++e) per_match[m].push_back(records[static_cast<std::size_t>(e)].duration * 0.1);
+  });
+  std::vector<double> all;
+  for (const auto& v : per_match) all.insert(all.end(), v.begin(), v.end());
+  return all;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  std::string policies = "hold,random,hand";
+  int episodes = 1000;
+  std::uint64_t seed = 1;
+  int jobs = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+  int keepers = 3, takers = 2;
+  std::vector<std::string> server_args;
+  std::string csv;
+  CLI::App app{"evaluate_policy: plays keepaway episodes in-process (minisim's server and the keepaway agents in one "
+               "process, the trainer's evaluator) and prints each keeper policy's mean episode duration, std and 95 % "
+               "CI. For the UDP benchmark use scripts/benchmark_policies.sh."};
+  app.add_option("--policies", policies, "comma-separated keeper policies: hand, random, hold, nn:FILE")
+      ->capture_default_str();
+  app.add_option("--episodes", episodes, "episodes per policy")->capture_default_str()->check(CLI::Range(1, 10000000));
+  app.add_option("--seed", seed, "seed of the matches (the same seed gives the same episodes)")->capture_default_str();
+  app.add_option("--jobs", jobs, "matches in parallel (threads)")->capture_default_str()->check(CLI::Range(1, 256));
+  app.add_option("--keepers", keepers, "keepers (n)")->capture_default_str()->check(CLI::Range(2, 11));
+  app.add_option("--takers", takers, "takers (t)")->capture_default_str()->check(CLI::Range(1, 11));
+  app.add_option("--server-arg", server_args, "extra server token, e.g. server::keepaway_length=25 (repeatable)");
+  app.add_option("--csv", csv, "also write policy,episode,duration_s rows to this file");
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    return app.exit(e) == 0 ? 0 : 2;
+  }
+  spdlog::set_level(spdlog::level::warn);
+  const std::vector<std::string> specs = split_commas(policies);
+  if (specs.empty()) {
+    std::cerr << "evaluate_policy: --policies is empty\n";
+    return 2;
+  }
+  try {
+    for (const auto& spec : specs) (void)keepaway::make_policy(spec, keepers, takers, 1);  // bad specs fail first
+  } catch (const std::exception& e) {
+    std::cerr << "evaluate_policy: " << e.what() << "\n";
+    return 2;
+  }
+  std::ofstream csv_out;
+  if (!csv.empty()) {
+    csv_out.open(csv);
+    if (!csv_out) {
+      std::cerr << "evaluate_policy: cannot write " << csv << "\n";
+      return 2;
+    }
+    csv_out << "policy,episode,duration_s\n";
+  }
+  std::printf("%dv%d in-process, seed %llu, %d episodes per policy\n", keepers, takers,
+              static_cast<unsigned long long>(seed), episodes);
+  std::printf("%-40s %8s %8s %8s %8s\n", "policy", "episodes", "mean_s", "std_s", "ci95_s");
+  try {
+    for (const auto& spec : specs) {
+      const std::vector<double> d = play(spec, episodes, seed, jobs, keepers, takers, server_args);
+      const Summary s = summarise(d);
+      std::printf("%-40s %8zu %8.2f %8.2f %8.2f\n", spec.c_str(), d.size(), s.mean, s.std, s.ci95);
+      std::fflush(stdout);
+      for (std::size_t i = 0; i < d.size() && csv_out; ++i) csv_out << spec << ',' << i + 1 << ',' << d[i] << '\n';
+    }
+  } catch (const std::exception& e) {
+    std::cerr << "evaluate_policy: " << e.what() << "\n";
+    return 1;
+  }
+  return 0;
+}
