@@ -23,7 +23,8 @@ nlohmann::json to_json(const EvaluatorSettings& s) {
           {"connect_wait", p.connect_wait == ConnectWait::kSockets ? "sockets" : "gap"},
           {"kickoff", kickoff_name(p.kickoff)},
           {"launch_gap_ms", p.launch_gap_ms},
-          {"connect_timeout_s", p.connect_timeout_s}};
+          {"connect_timeout_s", p.connect_timeout_s},
+          {"join_cycles", s.join_cycles}};
 }
 
 EvaluatorSettings evaluator_settings_from_json(const nlohmann::json& j) {
@@ -45,6 +46,7 @@ EvaluatorSettings evaluator_settings_from_json(const nlohmann::json& j) {
     p.kickoff = kickoff_from_name(j.at("kickoff").get<std::string>());
     p.launch_gap_ms = j.at("launch_gap_ms").get<int>();
     p.connect_timeout_s = j.at("connect_timeout_s").get<double>();
+    s.join_cycles = j.value("join_cycles", 0);  // absent in checkpoints written before the option existed
     return s;
   } catch (const nlohmann::json::exception& e) {
     throw std::invalid_argument(std::string("malformed evaluator settings: ") + e.what());

@@ -18,6 +18,9 @@ namespace trainer {
 struct EvaluatorSettings {
   std::string kind = "process";      ///< "process" (matches as processes) or "fake" (function of the genes)
   ProcessEvaluatorOptions process;   ///< used when kind == "process" (write_policy is filled by make_evaluator)
+  /// In-process matches: server cycles run after each player joins, so the players' vision timers start at
+  /// different cycles as when processes join a running server (0: all join before the first cycle)
+  int join_cycles = 0;
 };
 
 /// JSON of the settings (without the write_policy callback).

@@ -113,6 +113,14 @@ int main(int argc, char** argv) {
   app.add_option("--evaluator", ev.kind, "inprocess (matches in this process, deterministic), process (matches as processes) or fake (a function of "
                  "the genes, for tests)")
       ->capture_default_str();
+  ev.join_cycles = 1;
+  auto* join_opt = app.add_option(
+      "--join-cycles", ev.join_cycles,
+      "in-process evaluator: server cycles run after each player joins, so the players' vision timers start at "
+      "different cycles, as in a match whose players join a running server (scripts/benchmark_policies.sh, any "
+      "rcssserver match); 0: all join before the first cycle, which is what --evaluator process with --kickoff held "
+      "gives, and policies evolved so keep the ball longer there than in such matches");
+  join_opt->capture_default_str();
   app.add_option("--server-cmd", server_cmd, "server program and leading arguments (default: minisim beside trainer)");
   app.add_option("--player-cmd", player_cmd, "player program and leading arguments (default: keepaway_player)");
   app.add_option("--server-arg", ev.process.server_args, "extra server token, e.g. server::min_dash_power=-100 "
@@ -163,6 +171,10 @@ int main(int argc, char** argv) {
       ga.mutation_distribution = trainer::mutation_distribution_from_name(mutation_distribution);
     } catch (const std::invalid_argument& e) {
       throw CLI::ValidationError(e.what());
+    }
+    if (ev.kind != "inprocess") {
+      if (join_opt->count() > 0) throw CLI::ValidationError("--join-cycles applies to --evaluator inprocess only");
+      ev.join_cycles = 0;
     }
     if (jobs < 1 || jobs > 256) throw CLI::ValidationError("--jobs " + std::to_string(jobs) + " is out of range (1..256)");
     if (stop_after < -1) throw CLI::ValidationError("--stop-after-generation must be >= 0");
@@ -220,6 +232,7 @@ int main(int argc, char** argv) {
         o.jobs = s.process.jobs;
         o.server_args = s.process.server_args;
         o.paired_episodes = paired;
+        o.join_cycles = s.join_cycles;
         return std::make_unique<trainer::inprocess::InProcessEvaluator>(o, std::move(logger));
       };
     }

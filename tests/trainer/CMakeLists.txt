@@ -8,6 +8,7 @@ ka_add_test(trainer_test
     kwy_log_test.cpp
     policy_export_test.cpp
     process_evaluator_test.cpp
+    evaluator_settings_test.cpp
   LIBS trainer_core)
 target_compile_definitions(trainer_test PRIVATE KA_TRAINER_TEST_DIR="${CMAKE_CURRENT_SOURCE_DIR}")
 add_subdirectory(inprocess)

@@ -17,9 +17,6 @@
 
 namespace {
 
-/// Episodes per match: fixed, so a result depends on --seed and --episodes but not on --jobs.
-constexpr int kEpisodesPerMatch = 50;
-
 struct Summary {
   double mean = 0, std = 0, ci95 = 0;
 };
@@ -49,24 +46,26 @@ std::vector<std::string> split_commas(const std::string& s) {
 }
 
 /// Durations (s) of `episodes` episodes with the keepers playing `spec`, in matches seeded from `seed`.
-std::vector<double> play(const std::string& spec, int episodes, std::uint64_t seed, int jobs, int keepers, int takers,
-                         const std::vector<std::string>& server_args) {
-  const int matches = (episodes + kEpisodesPerMatch - 1) / kEpisodesPerMatch;
-  std::vector<std::vector<double>> per_match(static_cast<std::size_t>(matches));
+/// Matches hold `per_match` episodes each (the last one the rest), so a result does not depend on `jobs`.
+std::vector<double> play(const std::string& spec, int episodes, int per_match, int join_cycles, std::uint64_t seed,
+                         int jobs, int keepers, int takers, const std::vector<std::string>& server_args) {
+  const int matches = (episodes + per_match - 1) / per_match;
+  std::vector<std::vector<double>> durations(static_cast<std::size_t>(matches));
   trainer::run_requests_in_parallel(static_cast<std::size_t>(matches), jobs, [&](std::size_t m) {
     trainer::inprocess::MatchOptions mo;
     mo.setup.keepers = keepers;
     mo.setup.takers = takers;
     mo.setup.seed = trainer::match_stream_seed(seed, "evaluate" + std::to_string(m));
     mo.setup.server_args = server_args;
+    mo.join_cycles = join_cycles;
     mo.keeper_policy = [spec, keepers, takers](int unum) { return keepaway::make_policy(spec, keepers, takers, unum); };
     trainer::inprocess::InProcessMatch match(std::move(mo));
-    const int n = std::min(kEpisodesPerMatch, episodes - static_cast<int>(m) * kEpisodesPerMatch);
+    const int n = std::min(per_match, episodes - static_cast<int>(m) * per_match);
     const auto& records = match.run(n);
-    for (int e = 0; e < n; ++e) per_match[m].push_back(records[static_cast<std::size_t>(e)].duration * 0.1);
+    for (int e = 0; e < n; ++e) durations[m].push_back(records[static_cast<std::size_t>(e)].duration * 0.1);
   });
   std::vector<double> all;
-  for (const auto& v : per_match) all.insert(all.end(), v.begin(), v.end());
+  for (const auto& v : durations) all.insert(all.end(), v.begin(), v.end());
   return all;
 }
 
@@ -75,6 +74,8 @@ std::vector<double> play(const std::string& spec, int episodes, std::uint64_t se
 int main(int argc, char** argv) {
   std::string policies = "hold,random,hand";
   int episodes = 1000;
+  int per_match = 50;
+  int join_cycles = 1;
   std::uint64_t seed = 1;
   int jobs = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
   int keepers = 3, takers = 2;
@@ -86,6 +87,15 @@ int main(int argc, char** argv) {
   app.add_option("--policies", policies, "comma-separated keeper policies: hand, random, hold, nn:FILE")
       ->capture_default_str();
   app.add_option("--episodes", episodes, "episodes per policy")->capture_default_str()->check(CLI::Range(1, 10000000));
+  app.add_option("--episodes-per-match", per_match, "episodes of one match (matches run in parallel)")
+      ->capture_default_str()
+      ->check(CLI::Range(1, 10000000));
+  app.add_option("--join-cycles", join_cycles, "server cycles run after each player joins, so the players' vision "
+                                             "timers start at different cycles as when processes join a running "
+                                             "server (the figures then compare with scripts/benchmark_policies.sh); "
+                                             "0: all join before the first cycle (--kickoff held)")
+      ->capture_default_str()
+      ->check(CLI::Range(0, 1000));
   app.add_option("--seed", seed, "seed of the matches (the same seed gives the same episodes)")->capture_default_str();
   app.add_option("--jobs", jobs, "matches in parallel (threads)")->capture_default_str()->check(CLI::Range(1, 256));
   app.add_option("--keepers", keepers, "keepers (n)")->capture_default_str()->check(CLI::Range(2, 11));
@@ -118,12 +128,12 @@ int main(int argc, char** argv) {
     }
     csv_out << "policy,episode,duration_s\n";
   }
-  std::printf("%dv%d in-process, seed %llu, %d episodes per policy\n", keepers, takers,
-              static_cast<unsigned long long>(seed), episodes);
+  std::printf("%dv%d in-process, seed %llu, %d episodes per policy in matches of %d\n", keepers, takers,
+              static_cast<unsigned long long>(seed), episodes, per_match);
   std::printf("%-40s %8s %8s %8s %8s\n", "policy", "episodes", "mean_s", "std_s", "ci95_s");
   try {
     for (const auto& spec : specs) {
-      const std::vector<double> d = play(spec, episodes, seed, jobs, keepers, takers, server_args);
+      const std::vector<double> d = play(spec, episodes, per_match, join_cycles, seed, jobs, keepers, takers, server_args);
       const Summary s = summarise(d);
       std::printf("%-40s %8zu %8.2f %8.2f %8.2f\n", spec.c_str(), d.size(), s.mean, s.std, s.ci95);
       std::fflush(stdout);

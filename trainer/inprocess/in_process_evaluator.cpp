@@ -17,6 +17,9 @@ InProcessEvaluator::InProcessEvaluator(InProcessEvaluatorOptions options, std::s
     throw std::invalid_argument("--jobs " + std::to_string(options_.jobs) + " is out of range (allowed: 1..256)");
   }
   if (!(options_.cycle_s > 0.0)) throw std::invalid_argument("cycle_s must be > 0");
+  if (options_.join_cycles < 0 || options_.join_cycles > 1000) {
+    throw std::invalid_argument("--join-cycles " + std::to_string(options_.join_cycles) + " is out of range (allowed: 0..1000)");
+  }
   MatchSetup probe;
   probe.keepers = options_.layout.keepers;
   probe.takers = options_.layout.takers;
@@ -30,6 +33,7 @@ EvalResult InProcessEvaluator::evaluate_one(const EvalRequest& request) const {
     const auto file = std::make_shared<const keepaway::PolicyFile>(genome_to_policy(options_.layout, *request.genome));
     MatchOptions mo;
     mo.paired_episodes = options_.paired_episodes;
+    mo.join_cycles = options_.join_cycles;
     mo.setup.keepers = options_.layout.keepers;
     mo.setup.takers = options_.layout.takers;
     mo.setup.seed = request.seed;

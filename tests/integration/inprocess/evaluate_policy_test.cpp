@@ -67,6 +67,10 @@ TEST(EvaluatePolicy, PrintsOneRowPerPolicyAndTheSameFiguresForAnyJobs) {
   EXPECT_EQ(one.output, two.output);
   const Outcome other = run_evaluate(dir, {"--policies", "hold,hand", "--episodes", "12", "--jobs", "1", "--seed", "6"});
   EXPECT_NE(other.output, two.output) << "another seed plays other episodes";
+  const Outcome held = run_evaluate(dir, {"--policies", "hold,hand", "--episodes", "12", "--jobs", "1", "--seed", "5",
+                                          "--join-cycles", "0"});
+  ASSERT_EQ(held.code, 0) << held.output;
+  EXPECT_NE(held.output, two.output) << "joining before the first cycle changes when the players see";
 }
 
 TEST(EvaluatePolicy, BadSpecsAndCorruptFilesAreNamedAndExitWith2) {

@@ -93,6 +93,8 @@ TEST_F(TrainerCli, HelpAndUsageErrors) {
   EXPECT_NE(output().find("allowed: held, trainer, server"), std::string::npos) << output();
   EXPECT_EQ(run({"--out", (root_ / "x").string(), "--evaluator", "process", "--rcssserver", "--kickoff", "held"}), 2);
   EXPECT_NE(output().find("--kickoff held needs minisim"), std::string::npos) << output();
+  EXPECT_EQ(run({"--out", (root_ / "x").string(), "--evaluator", "process", "--join-cycles", "2"}), 2);
+  EXPECT_NE(output().find("--join-cycles applies to --evaluator inprocess only"), std::string::npos) << output();
   EXPECT_EQ(run({"--out", (root_ / "x").string(), "--mutation-distribution", "uniform"}), 2);
   EXPECT_NE(output().find("allowed: gaussian, cauchy"), std::string::npos) << output();
   EXPECT_FALSE(fs::exists(root_ / "x"));

@@ -1,4 +1,4 @@
-// Tests of InProcessEvaluator: sizes, determinism across job counts and batch order, option checks.
+// Tests of InProcessEvaluator: sizes, determinism across job counts and batch order, staggered joins, option checks.
 #include <gtest/gtest.h>
 
 #include <random>
@@ -52,6 +52,22 @@ TEST(InProcessEvaluator, RefusesBadOptionsAndRequests) {
   std::vector<EvalRequest> short_genome = {{&wrong, 1, 1, "y"}};
   EXPECT_THROW(ev.evaluate(short_genome), EvaluationError);
   EXPECT_EQ(ev.name(), "inprocess");
+}
+
+TEST(InProcessEvaluator, StaggeredJoinsAreDeterministicAndChangeTheEpisodes) {
+  const GenomeLayout layout;
+  const Genome g = genome(3, layout);
+  std::vector<EvalRequest> reqs = {{&g, 4, 10, "j"}};
+  InProcessEvaluatorOptions staggered = opts(1);
+  staggered.join_cycles = 1;
+  const auto held = InProcessEvaluator(opts(1), nullptr).evaluate(reqs);
+  const auto a = InProcessEvaluator(staggered, nullptr).evaluate(reqs);
+  const auto b = InProcessEvaluator(staggered, nullptr).evaluate(reqs);
+  EXPECT_EQ(a[0].durations_s, b[0].durations_s);
+  // The players' vision timers start at other cycles, so they see at other times and the episodes differ.
+  EXPECT_NE(a[0].durations_s, held[0].durations_s);
+  staggered.join_cycles = -1;
+  EXPECT_THROW(InProcessEvaluator(staggered, nullptr), std::invalid_argument);
 }
 
 }  // namespace
