@@ -64,7 +64,6 @@ Genome policy_to_genome(const GenomeLayout& layout, const keepaway::PolicyFile& 
     throw std::invalid_argument("policy shape does not match the trainer's network layout");
   }
   Genome genome;
-  std::vector<double> first_block;
   for (int k = 1; k <= layout.keepers; ++k) {
     const keepaway::KeeperBlock* block = policy.block_for(k);
     if (block == nullptr) throw std::invalid_argument("policy has no block for keeper " + std::to_string(k));
@@ -76,9 +75,8 @@ Genome policy_to_genome(const GenomeLayout& layout, const keepaway::PolicyFile& 
     if (!layout.shared) {
       genome.genes.insert(genome.genes.end(), genes.begin(), genes.end());
     } else if (k == 1) {
-      first_block = genes;
       genome.genes = genes;
-    } else if (genes != first_block) {
+    } else if (genes != genome.genes) {
       throw std::invalid_argument("keeper " + std::to_string(k) + "'s network differs from keeper 1's, so the policy "
                                   "is not one shared network");
     }
