@@ -17,6 +17,9 @@
 
 namespace {
 
+/// Seconds of one simulator cycle in the classic set-up.
+constexpr double kCycleSeconds = 0.1;
+
 struct Summary {
   double mean = 0, std = 0, ci95 = 0;
 };
@@ -59,10 +62,8 @@ std::vector<double> play(const std::string& spec, int episodes, int per_match, i
     mo.setup.server_args = server_args;
     mo.join_cycles = join_cycles;
     mo.keeper_policy = [spec, keepers, takers](int unum) { return keepaway::make_policy(spec, keepers, takers, unum); };
-    trainer::inprocess::InProcessMatch match(std::move(mo));
     const int n = std::min(per_match, episodes - static_cast<int>(m) * per_match);
-    const auto& records = match.run(n);
-    for (int e = 0; e < n; ++e) durations[m].push_back(records[static_cast<std::size_t>(e)].duration * 0.1);
+    durations[m] = trainer::inprocess::play_episode_durations_s(std::move(mo), n, kCycleSeconds);
   });
   std::vector<double> all;
   for (const auto& v : durations) all.insert(all.end(), v.begin(), v.end());

@@ -41,12 +41,7 @@ EvalResult InProcessEvaluator::evaluate_one(const EvalRequest& request) const {
     mo.keeper_policy = [file, label = request.label](int unum) {
       return std::unique_ptr<keepaway::Policy>(std::make_unique<keepaway::NeuralPolicy>(*file, unum, "nn:" + label));
     };
-    InProcessMatch match(std::move(mo));
-    const auto& episodes = match.run(request.episodes);
-    EvalResult r;
-    r.durations_s.reserve(static_cast<std::size_t>(request.episodes));
-    for (int e = 0; e < request.episodes; ++e) r.durations_s.push_back(episodes[static_cast<std::size_t>(e)].duration * options_.cycle_s);
-    return r;
+    return EvalResult{play_episode_durations_s(std::move(mo), request.episodes, options_.cycle_s)};
   } catch (const EvaluationError&) {
     throw;
   } catch (const std::exception& e) {

@@ -166,6 +166,15 @@ const std::vector<EpisodeRecord>& InProcessMatch::run(int episodes) {
   return episodes_;
 }
 
+std::vector<double> play_episode_durations_s(MatchOptions options, int episodes, double cycle_s) {
+  InProcessMatch match(std::move(options));
+  const auto& records = match.run(episodes);
+  std::vector<double> durations;
+  durations.reserve(static_cast<std::size_t>(episodes));
+  for (int e = 0; e < episodes; ++e) durations.push_back(records[static_cast<std::size_t>(e)].duration * cycle_s);
+  return durations;
+}
+
 std::vector<EpisodeRecord> parse_kwy_text(const std::string& text) {
   std::vector<EpisodeRecord> out;
   std::istringstream in(text);
