@@ -3,6 +3,7 @@ add_library(minisim_server
   command_parser.cpp
   encoders.cpp
   server.cpp
+  synch_schedule.cpp
   server_config.cpp
   udp_front_end.cpp
   param_messages.cpp

@@ -41,7 +41,7 @@ constexpr int kMinVersion = 12;
 
 Server::Server(const MatchParams& params, std::uint64_t seed, ServerOptions options, Outbox& outbox,
                std::shared_ptr<spdlog::logger> logger)
-    : params_(params), options_(options), outbox_(outbox), log_(std::move(logger)) {
+    : params_(params), options_(options), outbox_(outbox), log_(std::move(logger)), schedule_(params.server) {
   if (!log_) log_ = std::make_shared<spdlog::logger>("minisim.server", std::make_shared<spdlog::sinks::null_sink_mt>());
   sim_ = std::make_unique<Simulation>(params_, seed, log_);
   sim_->set_episode_reseed(options_.episode_reseed);
@@ -387,7 +387,7 @@ std::int64_t Server::poll(std::int64_t now_ms) {
         }
     }
     think_outstanding_ = false;
-    run_cycle(now_ms);
+    run_synch_until_think(now_ms);
     return now_ms;
   }
   // Nobody to wait for: free-run, except before kick-off with nobody connected (then at the idle period).
@@ -395,11 +395,11 @@ std::int64_t Server::poll(std::int64_t now_ms) {
     if (now_ms < next_cycle_ms_) return next_cycle_ms_;
     next_cycle_ms_ = now_ms + options_.idle_cycle_ms;
   }
-  run_cycle(now_ms);
+  run_synch_until_think(now_ms);
   return now_ms;
 }
 
-void Server::run_cycle(std::int64_t now_ms) {
+void Server::step(std::int64_t now_ms) {
   try_start(now_ms);
   std::vector<PlayerCommands> batch;
   batch.reserve(pending_.size());
@@ -419,44 +419,115 @@ void Server::run_cycle(std::int64_t now_ms) {
       log_->info("{} episodes played: finishing", sim_->episodes_ended());
     }
   }
-  send_cycle_output();
-  if (params_.server.synch_mode) think_sent_ms_ = now_ms;
 }
 
-void Server::send_cycle_output() {
-  const bool synch = params_.server.synch_mode;
-  const int time = sim_->state().time;
+// rcssserver sends what the referee says during the step itself, before any sense_body.
+void Server::send_referee_hears() {
+  for (ClientId client : order_) {
+    const Session& s = sessions_[client];
+    const auto heard = s.kind == ClientKind::kPlayer ? sim_->aural_sensations(s.player) : sim_->trainer_aural();
+    for (const auto& a : heard)
+      if (a.sender == AuralSensation::Sender::kReferee) send_hear(client, s, a);
+  }
+}
+
+// Every player's sense_body, then the says heard this cycle (rcssserver's sendSenseBody, then the audio's new cycle).
+void Server::send_sense_bodies() {
+  for (ClientId client : order_) {
+    const Session& s = sessions_[client];
+    if (s.kind != ClientKind::kPlayer) continue;
+    text_.clear();
+    encode_sense_body(sim_->body_sensation(s.player), s.version, text_);
+    send(client, text_);
+  }
+  for (ClientId client : order_) {
+    const Session& s = sessions_[client];
+    if (s.kind != ClientKind::kPlayer) continue;
+    for (const auto& a : sim_->aural_sensations(s.player))
+      if (a.sender != AuralSensation::Sender::kReferee) send_hear(client, s, a);
+  }
+}
+
+void Server::send_see(ClientId client, const Session& s) {
+  sim_->visual_sensation(s.player, visual_);
+  text_.clear();
+  encode_see(visual_, s.version, text_);
+  send(client, text_);
+}
+
+void Server::send_visual_tick() {
+  for (ClientId client : order_) {
+    Session& s = sessions_[client];
+    if (s.kind != ClientKind::kPlayer) continue;
+    const auto& ps = sim_->state().players[s.player];
+    if (ps.synch_see || !ps.enabled) continue;
+    const int interval = visual_interval_ticks(ps.view_width == ViewWidth::kNarrow, ps.view_width == ViewWidth::kWide,
+                                               ps.view_quality == ViewQuality::kLow);
+    if (++s.see_count < interval) continue;
+    s.see_count = 0;
+    send_see(client, s);
+  }
+}
+
+void Server::send_synch_visuals() {
+  for (ClientId client : order_) {
+    const Session& s = sessions_[client];
+    if (s.kind == ClientKind::kPlayer && sim_->state().players[s.player].synch_see) send_see(client, s);
+  }
+}
+
+void Server::send_coach_visuals() {
+  for (ClientId client : order_) {
+    const Session& s = sessions_[client];
+    if (s.kind == ClientKind::kPlayer || !s.eye) continue;
+    text_.clear();
+    encode_see_global(sim_->global_sensation(), s.version, text_);
+    send(client, text_);
+  }
+}
+
+void Server::send_think() {
   bool any_think = false;
   for (ClientId client : order_) {
     Session& s = sessions_[client];
-    if (s.kind == ClientKind::kPlayer) {
-      for (const auto& a : sim_->aural_sensations(s.player)) send_hear(client, s, a);
-      text_.clear();
-      encode_sense_body(sim_->body_sensation(s.player), s.version, text_);
-      send(client, text_);
-      for (int i = sim_->sees_due(s.player); i > 0; --i) {
-        sim_->visual_sensation(s.player, visual_);
-        text_.clear();
-        encode_see(visual_, s.version, text_);
-        send(client, text_);
-      }
-    } else {
-      for (const auto& a : sim_->trainer_aural()) send_hear(client, s, a);
-      if (s.eye) {
-        text_.clear();
-        encode_see_global(sim_->global_sensation(), s.version, text_);
-        send(client, text_);
-      }
-    }
-    const bool thinks = s.kind == ClientKind::kPlayer || s.eye;
-    if (synch && thinks) {
-      send(client, "(think)");
-      s.awaiting_done = s.missed < options_.absent_after_missed;
-      any_think = any_think || s.awaiting_done;
-    }
+    if (s.kind != ClientKind::kPlayer && !s.eye) continue;
+    send(client, "(think)");
+    s.awaiting_done = s.missed < options_.absent_after_missed;
+    any_think = any_think || s.awaiting_done;
   }
   think_outstanding_ = any_think;
-  (void)time;
+}
+
+void Server::run_synch_until_think(std::int64_t now_ms) {
+  events_.clear();
+  schedule_.until_think(events_);
+  for (const SynchEvent e : events_) {
+    switch (e) {
+      case SynchEvent::kStep:
+        step(now_ms);
+        send_referee_hears();
+        break;
+      case SynchEvent::kSenseBody: send_sense_bodies(); break;
+      case SynchEvent::kVisualTick: send_visual_tick(); break;
+      case SynchEvent::kSynchVisual: send_synch_visuals(); break;
+      case SynchEvent::kCoach: send_coach_visuals(); break;
+      case SynchEvent::kThink: send_think(); break;
+    }
+  }
+  think_sent_ms_ = now_ms;
+}
+
+// Real time: a step, then sense_bodies and hears, the sees due and the coaches' visuals at once.
+void Server::run_cycle(std::int64_t now_ms) {
+  step(now_ms);
+  send_referee_hears();
+  send_sense_bodies();
+  for (ClientId client : order_) {
+    const Session& s = sessions_[client];
+    if (s.kind != ClientKind::kPlayer) continue;
+    for (int i = sim_->sees_due(s.player); i > 0; --i) send_see(client, s);
+  }
+  send_coach_visuals();
 }
 
 }  // namespace minisim::server

@@ -14,6 +14,7 @@
 #include "minisim/core/match_params.hpp"
 #include "minisim/core/simulation.hpp"
 #include "minisim/server/command_parser.hpp"
+#include "minisim/server/synch_schedule.hpp"
 
 namespace spdlog {
 class logger;
@@ -85,6 +86,7 @@ class Server {
     bool eye = false, ear = false;
     bool awaiting_done = false; ///< think sent, done not yet received
     int missed = 0;             ///< consecutive synchronous cycles without (done)
+    int see_count = 0;          ///< synchronous mode: visual ticks since the last see (rcssserver's send count)
   };
 
   void handle_init(ClientKind kind, ClientId client, std::string_view datagram);
@@ -92,7 +94,15 @@ class Server {
   void handle_player(ClientId client, Session& s, const cmd::ClientCommand& c);
   void handle_coach(ClientId client, Session& s, const cmd::ClientCommand& c);
   void run_cycle(std::int64_t now_ms);
-  void send_cycle_output();
+  void run_synch_until_think(std::int64_t now_ms);
+  void step(std::int64_t now_ms);
+  void send_referee_hears();
+  void send_sense_bodies();
+  void send_see(ClientId client, const Session& s);
+  void send_visual_tick();
+  void send_synch_visuals();
+  void send_coach_visuals();
+  void send_think();
   void try_start(std::int64_t now_ms);
   bool apply_trainer(const TrainerCommand& command);
   void send_hear(ClientId client, const Session& s, const AuralSensation& a);
@@ -112,6 +122,8 @@ class Server {
   std::vector<PlayerCommands> pending_;        ///< per player id, commands for the next step
   std::string text_;                           ///< reusable encode buffer
   VisualSensation visual_;
+  SynchSchedule schedule_;                     ///< synchronous mode: rcssserver's loop in virtual time
+  std::vector<SynchEvent> events_;             ///< reusable event buffer
   ServerStats stats_;
   bool started_clock_ = false;
   std::int64_t first_step_ms_ = 0;
