@@ -26,37 +26,17 @@ std::string KeepawayAgent::init_command() const {
 }
 
 void KeepawayAgent::fuse_hear(const proto::Hear& hear) {
-  if (hear.sender != proto::HearSender::kTeammate || hear.unum <= 0 || hear.unum > rcss::client::kMaxUnum) return;
+  if (hear.sender != proto::HearSender::kTeammate) return;
   const auto info = decode_say(hear.message);
   if (!info) return;
-  bool used = false;
-  rcss::client::PlayerState mate = wm_.teammate(hear.unum);
-  if (mate.conf < 0.9) {
-    mate.side = wm_.self().side;
-    mate.unum = hear.unum;
-    mate.pos = info->self_pos;
-    mate.conf = 0.9;
-    mate.last_seen_time = wm_.time();
-    mate.last_seen_cycle = wm_.cycle();
-    wm_.set_player(mate);
-    used = true;
-  }
-  // The message was said last cycle: advance the ball one step when we did not see it ourselves this cycle.
-  rcss::client::BallState ball = wm_.ball();
-  if (!ball.known() || ball.last_seen_cycle < wm_.cycle()) {
-    const double decay = wm_.server_params().ball_decay;
-    ball.pos = info->ball_pos + info->ball_vel;
-    ball.vel = info->ball_vel * decay;
-    ball.pos_conf = std::max(ball.pos_conf, 0.9);
-    ball.vel_conf = 0.5;
-    if (!ball.known()) {
-      ball.last_seen_time = wm_.time();
-      ball.last_seen_cycle = wm_.cycle();
-    }
-    wm_.set_ball(ball);
-    used = true;
-  }
-  if (used) ++stats_.heard_fused;
+  rcss::client::TeammateReport r;
+  r.unum = hear.unum;
+  r.ball_pos = info->ball_pos;
+  r.ball_vel = info->ball_vel;
+  r.ball_age = info->ball_age;
+  r.speaker_kicked = info->kicked;
+  r.speaker_pos = info->self_pos;
+  if (wm_.on_teammate_report(r)) ++stats_.heard_fused;
 }
 
 void KeepawayAgent::track_episode() {
@@ -71,30 +51,52 @@ void KeepawayAgent::track_episode() {
   if (keeper_) keeper_->on_episode_start(wm_);
 }
 
-CycleCommands KeepawayAgent::decide() {
-  CycleCommands c = keeper_ ? keeper_->act(wm_, rng_) : taker_.act(wm_);
-  if (config_.say && wm_.ball().known()) {
-    c.say = encode_say({wm_.ball().pos, wm_.ball().vel, wm_.self().pos});
+CycleCommands KeepawayAgent::decide() { return keeper_ ? keeper_->act(wm_, rng_) : taker_.act(wm_); }
+
+std::string KeepawayAgent::report() const {
+  if (!config_.say || !wm_.ball().known()) return {};
+  const auto ball = wm_.predicted_ball();
+  SayInfo info;
+  info.ball_pos = ball.pos;
+  info.ball_vel = ball.vel;
+  info.self_pos = wm_.predicted_self_pos();
+  info.ball_age = wm_.time() - wm_.ball_info_time();
+  info.kicked = wm_.kick_pending();
+  return encode_say(info);
+}
+
+// One machine-readable line per decision, the belief the decision was made on (read by scripts/belief_errors):
+// belief TIME SIDE UNUM self X Y BODY ball X Y CONF players [l|r]UNUM:X:Y ... cmd COMMANDS
+void KeepawayAgent::log_belief(const std::string& commands) const {
+  std::string players;
+  for (const auto side : {rcss::protocol::Side::kLeft, rcss::protocol::Side::kRight})
+    for (const auto* p : wm_.known_players(side))
+      players += fmt::format(" {}{}:{:.2f}:{:.2f}", side == rcss::protocol::Side::kLeft ? 'l' : 'r', p->unum, p->pos.x, p->pos.y);
+  const auto& self = wm_.self();
+  log_->debug("belief {} {} {} self {:.2f} {:.2f} {:.0f} ball {:.2f} {:.2f} {:.2f} players{} cmd {}", wm_.time(),
+              self.side == rcss::protocol::Side::kRight ? 'r' : 'l', self.unum, self.pos.x, self.pos.y, self.body_deg,
+              wm_.ball().pos.x, wm_.ball().pos.y, wm_.ball().pos_conf, players, commands);
+}
+
+// Commands are applied by the next step: tell the model what was sent.
+void KeepawayAgent::note_commands(const CycleCommands& c) {
+  switch (c.body.kind) {
+    case BodyCommand::Kind::kDash: wm_.on_dash(c.body.power); break;
+    case BodyCommand::Kind::kTurn: wm_.on_turn(c.body.dir_deg); break;
+    case BodyCommand::Kind::kKick: wm_.on_kick(c.body.power, c.body.dir_deg); break;
+    case BodyCommand::Kind::kNone: break;
   }
-  return c;
+  if (c.turn_neck_deg) wm_.on_turn_neck(*c.turn_neck_deg);
 }
 
 void KeepawayAgent::act(std::vector<std::string>& out, bool done) {
   if (initialised_ && last_acted_cycle_ != wm_.cycle()) {
     last_acted_cycle_ = wm_.cycle();
-    const CycleCommands c = decide();
+    CycleCommands c = decide();
+    note_commands(c);
+    c.say = report();
     std::string text = format_commands(c);
-    log_->debug("t {} self ({:.2f},{:.2f}) body {:.0f} ball ({:.2f},{:.2f}) v ({:.2f},{:.2f}) conf {:.2f} kickable {} -> {}", wm_.time(),
-                wm_.self().pos.x, wm_.self().pos.y, wm_.self().body_deg, wm_.ball().pos.x, wm_.ball().pos.y, wm_.ball().vel.x,
-                wm_.ball().vel.y, wm_.ball().pos_conf, wm_.ball_kickable(), text);
-    // Commands are applied by the next step: tell the model what was sent.
-    switch (c.body.kind) {
-      case BodyCommand::Kind::kDash: wm_.on_dash(c.body.power); break;
-      case BodyCommand::Kind::kTurn: wm_.on_turn(c.body.dir_deg); break;
-      case BodyCommand::Kind::kKick: wm_.on_kick(c.body.power, c.body.dir_deg); break;
-      case BodyCommand::Kind::kNone: break;
-    }
-    if (c.turn_neck_deg) wm_.on_turn_neck(*c.turn_neck_deg);
+    if (log_->should_log(spdlog::level::debug)) log_belief(text);
     ++stats_.cycles_acted;
     if (!text.empty()) {
       log_->trace("send {}", text);

@@ -70,6 +70,10 @@ class KeepawayAgent {
  private:
   void fuse_hear(const rcss::protocol::Hear& hear);
   void act(std::vector<std::string>& out, bool done);
+  void note_commands(const CycleCommands& c);
+  void log_belief(const std::string& commands) const;
+  /// This cycle's say: the ball and self as predicted after the commands just noted; empty with say off.
+  std::string report() const;
   void track_episode();
 
   AgentConfig config_;

@@ -1,4 +1,4 @@
-// The say codec: fixed-point numbers in base 62 over [0-9a-zA-Z], two digits per coordinate, one per velocity.
+// The say codec: fixed-point numbers in base 62 over [0-9a-zA-Z].
 #include "keepaway_agent/say_codec.hpp"
 
 #include <algorithm>
@@ -12,6 +12,7 @@ namespace {
 constexpr std::string_view kDigits = "0123456789abcdefghijklmnopqrstuvwxyzABCDEFGHIJKLMNOPQRSTUVWXYZ";
 constexpr int kBase = 62;
 constexpr double kXMax = 60.0, kYMax = 40.0, kVMax = 3.0;
+constexpr int kSelfLevels = 488;  // per coordinate: 488 * 488 <= 62^3
 
 int digit_value(char c) {
   const auto p = kDigits.find(c);
@@ -43,8 +44,11 @@ std::string encode_say(const SayInfo& info) {
   put2(s, info.ball_pos.y, kYMax);
   put1(s, info.ball_vel.x, kVMax);
   put1(s, info.ball_vel.y, kVMax);
-  put2(s, info.self_pos.x, kXMax);
-  put2(s, info.self_pos.y, kYMax);
+  const int self = quantise(info.self_pos.x, kXMax, kSelfLevels) * kSelfLevels + quantise(info.self_pos.y, kYMax, kSelfLevels);
+  s += kDigits[static_cast<std::size_t>(self / (kBase * kBase))];
+  s += kDigits[static_cast<std::size_t>(self / kBase % kBase)];
+  s += kDigits[static_cast<std::size_t>(self % kBase)];
+  s += kDigits[static_cast<std::size_t>(std::clamp(info.ball_age, 0, kMaxSayBallAge) * 2 + (info.kicked ? 1 : 0))];
   return s;
 }
 
@@ -60,7 +64,11 @@ std::optional<SayInfo> decode_say(std::string_view text) {
   SayInfo info;
   info.ball_pos = {two(0, kXMax), two(2, kYMax)};
   info.ball_vel = {dequantise(d[4], kVMax, kBase), dequantise(d[5], kVMax, kBase)};
-  info.self_pos = {two(6, kXMax), two(8, kYMax)};
+  const int self = (d[6] * kBase + d[7]) * kBase + d[8];
+  if (self >= kSelfLevels * kSelfLevels || d[9] > kMaxSayBallAge * 2 + 1) return std::nullopt;
+  info.self_pos = {dequantise(self / kSelfLevels, kXMax, kSelfLevels), dequantise(self % kSelfLevels, kYMax, kSelfLevels)};
+  info.ball_age = d[9] / 2;
+  info.kicked = d[9] % 2 == 1;
   return info;
 }
 

@@ -107,14 +107,9 @@ void WorldModel::predict_step(const protocol::SenseBody* body) {
   const bool did_move = executed(pending_.move, counters_.move, body ? body->move_count : -1);
 
   // Ball: own kick, then the movement step.
-  Vec2 ball_accel;
-  if (did_kick && ball_.known()) {
-    ball_accel = physics::kick_accel(server_, t, self_.pos, self_.body_deg, ball_.pos, pending_.kick_power,
-                                     pending_.kick_dir_deg);
-  }
+  kicked_last_step_ = did_kick;
   if (ball_.known()) {
-    physics::step_object(ball_.pos, ball_.vel, ball_accel, server_.ball_accel_max, server_.ball_speed_max,
-                         server_.ball_decay);
+    advance_ball(ball_, did_kick);
     const double drift = 0.5 * server_.ball_rand * ball_.vel.norm();
     ball_var_ += drift * drift + (did_kick ? 0.01 : 0.0);
     ball_.pos_conf *= options_.conf_decay;
@@ -173,6 +168,30 @@ void WorldModel::predict_step(const protocol::SenseBody* body) {
     counters_ = {body->kick_count, body->dash_count, body->turn_count, body->move_count, body->turn_neck_count};
   }
   pending_ = Pending{};
+}
+
+void WorldModel::advance_ball(BallState& ball, bool kick) const {
+  Vec2 accel;
+  if (kick && ball.known()) {
+    accel = physics::kick_accel(server_, self_type(), self_.pos, self_.body_deg, ball.pos, pending_.kick_power,
+                                pending_.kick_dir_deg);
+  }
+  physics::step_object(ball.pos, ball.vel, accel, server_.ball_accel_max, server_.ball_speed_max, server_.ball_decay);
+}
+
+BallState WorldModel::predicted_ball() const {
+  BallState b = ball_;
+  if (b.known()) advance_ball(b, pending_.kick);
+  return b;
+}
+
+Vec2 WorldModel::predicted_self_pos() const {
+  const auto& t = self_type();
+  Vec2 accel;
+  if (pending_.dash) accel = physics::dash_accel(server_, t, pending_.dash_power, pending_.dash_dir_deg, self_.body_deg, self_.effort);
+  Vec2 pos = self_.pos, vel = self_.vel;
+  physics::step_object(pos, vel, accel, server_.player_accel_max, t.player_speed_max, t.player_decay);
+  return pos;
 }
 
 void WorldModel::on_sense_body(const protocol::SenseBody& body) {
@@ -377,6 +396,37 @@ void WorldModel::on_hear(const protocol::Hear& hear) {
   // The keepaway referee resets the field silently on the first change to play_on.
   if (server_.keepaway && hear.message == "play_on" && play_mode_ == "before_kick_off") reset_pending_ = true;
   play_mode_ = hear.message;
+}
+
+bool WorldModel::on_teammate_report(const TeammateReport& r) {
+  if (r.unum < 1 || r.unum > kMaxUnum || r.unum == self_.unum || self_.side == Side::kNeutral) return false;
+  if (reset_this_cycle_) return false;
+  bool used = false;
+  // Said last cycle, predicted for this one: as good as a sighting one cycle old.
+  constexpr double kReportConf = 0.95;
+  PlayerState& mate = slot(self_.side, r.unum);
+  if (mate.conf < kReportConf) {
+    mate.pos = r.speaker_pos;
+    mate.vel = {};
+    mate.conf = kReportConf;
+    mate.last_seen_time = time_;
+    mate.last_seen_cycle = cycle_;
+    used = true;
+  }
+  const int report_info_time = time_ - 1 - r.ball_age;
+  const bool newer = !ball_.known() || report_info_time > ball_info_time();
+  if (!kicked_last_step_ && (r.speaker_kicked || newer)) {
+    ball_.pos = r.ball_pos;
+    ball_.vel = r.ball_vel;
+    ball_var_ = 0.05 + 0.05 * r.ball_age;  // the codec's resolution and the speaker's own error, m^2
+    ball_.pos_conf = std::max(ball_.pos_conf, kReportConf);
+    ball_.vel_conf = 0.5;
+    if (!ball_.known()) ball_.last_seen_time = report_info_time;
+    ball_prev_seen_cycle_ = -1;
+    ball_report_time_ = report_info_time;
+    used = true;
+  }
+  return used;
 }
 
 void WorldModel::on_message(const protocol::Message& message) {

@@ -2,6 +2,7 @@
 // hear and the commands the agent sent. A plain copyable value; no clocks, no I/O, no randomness.
 #pragma once
 
+#include <algorithm>
 #include <array>
 #include <optional>
 #include <string>
@@ -65,6 +66,17 @@ struct PlayerState {
   bool known() const { return conf > 0.0; }
 };
 
+/// What a teammate reported of the ball and itself, heard in this cycle (said in the previous one). The ball is the
+/// speaker's prediction for this cycle, its own kick included.
+struct TeammateReport {
+  int unum = 0;              ///< the speaker's number
+  Vec2 ball_pos;             ///< m, predicted for the cycle the report is heard in
+  Vec2 ball_vel;             ///< m/cycle, likewise
+  int ball_age = 0;          ///< cycles between the speaker's last sighting of the ball and its say (0: seen then)
+  bool speaker_kicked = false;  ///< the speaker kicked in the cycle it spoke: the prediction includes that kick
+  Vec2 speaker_pos;          ///< m, the speaker's own predicted position
+};
+
 /// Tuning of the model (not server parameters).
 struct WorldModelOptions {
   double conf_decay = 0.95;          ///< confidence kept per cycle while unseen
@@ -96,6 +108,11 @@ class WorldModel {
   void on_see(const protocol::See& see);
   /// Referee messages set the play mode; "training Keepaway 1" marks an episode reset.
   void on_hear(const protocol::Hear& hear);
+  /// A teammate's report (see TeammateReport), decoded by the team's own say codec. The ball is taken only when the
+  /// report knows more than this model: the speaker kicked, or its sighting is newer than ours, and we did not kick
+  /// ourselves; never in a cycle that began with an episode reset (the report describes the previous episode).
+  /// Returns true when the report changed the model.
+  bool on_teammate_report(const TeammateReport& report);
   /// Feeds any decoded message to the matching handler above (others are ignored).
   void on_message(const protocol::Message& message);
 
@@ -142,6 +159,16 @@ class WorldModel {
   const protocol::PlayerType& type(int id) const;
 
   // --- predictions and checks ---
+  /// The ball as it will be after the next step: the kick sent this cycle, then the movement (what a say reports).
+  BallState predicted_ball() const;
+  /// Self position after the next step, from the dash sent this cycle (m).
+  Vec2 predicted_self_pos() const;
+  /// True when a kick was sent this cycle (it takes effect in the next step).
+  bool kick_pending() const { return pending_.kick; }
+  /// Game time of the newest information behind the ball belief: our last sighting or a teammate's report.
+  int ball_info_time() const { return std::max(ball_.last_seen_time, ball_report_time_); }
+  /// True when a kick of ours took effect in the last step.
+  bool kicked_last_step() const { return kicked_last_step_; }
   /// Ball position after `n` cycles with no kick (ball_decay), m.
   Vec2 ball_pos_after(int n) const;
   /// Ball velocity after `n` cycles with no kick, m/cycle.
@@ -174,6 +201,8 @@ class WorldModel {
   };
 
   void predict_step(const protocol::SenseBody* body);
+  /// The ball one step on, with the pending kick when `kick` (no state changes).
+  void advance_ball(BallState& ball, bool kick) const;
   void update_ball(const protocol::See& see);
   void update_players(const protocol::See& see);
   PlayerState& slot(Side side, int unum);
@@ -197,6 +226,8 @@ class WorldModel {
   bool reset_pending_ = false;
   bool reset_this_cycle_ = false;
   bool seen_this_cycle_ = false;
+  bool kicked_last_step_ = false;
+  int ball_report_time_ = -1;  // game time of the information behind the last teammate report taken
   Pending pending_;
   Counters counters_;
   // Filter state: variances (m^2 per coordinate) of the self and ball positions.
