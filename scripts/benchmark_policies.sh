@@ -1,17 +1,29 @@
 #!/usr/bin/env bash
 # Benchmarks keeper policies: N episodes each of 3v2 keepaway (classic set-up, synchronous mode) on minisim or any
 # rcssserver; prints a table (mean, std, 95 % CI, taken vs out) and writes it as CSV and a bar chart PNG.
-# Usage: scripts/benchmark_policies.sh [--episodes N] [--policies hold,random,hand,nn:FILE] [--server-cmd CMD]
-#          [--out DIR] [--bin DIR] [--seed S]
+# Usage: scripts/benchmark_policies.sh [--episodes N|POLICY=N,...] [--policies hold,random,hand,nn:FILE]
+#          [--server-cmd CMD] [--server-arg TOKEN]... [--player-arg ARG]... [--out DIR] [--bin DIR] [--seed S]
+#   --episodes   one count for every policy, or per policy (hold=1000,random=1000,hand=500; a plain N in the list
+#                is the count of the policies not named)
+#   --server-arg a server token (e.g. server::synch_offset=60), given after the classic set-up so that it wins
+#   --player-arg an extra flag for every keepaway_player (e.g. --no-say); flags the script sets cannot be repeated
+#   A real rcssserver (command named rcssserver*) gets a scratch HOME and RCSS_CONF_DIR, removed afterwards.
+#   Output in DIR: benchmark.csv, benchmark.png, per policy <tag>.kwy and <tag>.episodes (the .kwy episode lines:
+#   episode, start, end, duration in 100 ms cycles, o|t), and policies.tsv (policy, its .episodes file).
 set -euo pipefail
 root="$(cd "$(dirname "$0")/.." && pwd)"
 episodes=500 policies=hold,random,hand server_cmd="" out="" bin="$root/build/bin" seed=1
-usage() { sed -n '2,5p' "$0" | sed 's/^# \{0,1\}//'; }
+server_args=() player_args=()
+usage() { sed -n '2,12p' "$0" | sed 's/^# \{0,1\}//'; }
 while (($#)); do
   case "$1" in
+    --episodes|--policies|--server-cmd|--server-arg|--player-arg|--out|--bin|--seed)
+      (($# >= 2)) || { echo "benchmark_policies: $1 needs a value" >&2; usage >&2; exit 2; } ;;&
     --episodes) episodes=$2; shift 2 ;;
     --policies) policies=$2; shift 2 ;;
     --server-cmd) server_cmd=$2; shift 2 ;;
+    --server-arg) server_args+=("$2"); shift 2 ;;
+    --player-arg) player_args+=("$2"); shift 2 ;;
     --out) out=$2; shift 2 ;;
     --bin) bin=$2; shift 2 ;;
     --seed) seed=$2; shift 2 ;;
@@ -19,7 +31,30 @@ while (($#)); do
     *) echo "benchmark_policies: unknown argument '$1'" >&2; usage >&2; exit 2 ;;
   esac
 done
-[[ "$episodes" =~ ^[1-9][0-9]*$ ]] || { echo "benchmark_policies: --episodes must be a positive integer, got '$episodes'" >&2; exit 2; }
+IFS=, read -r -a list <<<"$policies"
+((${#list[@]})) || { echo "benchmark_policies: --policies is empty" >&2; exit 2; }
+
+# Episode counts per policy from --episodes: N, or POLICY=N items with an optional plain N for the others.
+declare -A count=()
+default_count=""
+IFS=, read -r -a items <<<"$episodes"
+for item in "${items[@]}"; do
+  n=${item##*=}
+  [[ "$n" =~ ^[1-9][0-9]*$ ]] || { echo "benchmark_policies: --episodes wants N or POLICY=N items with N a positive integer, got '$episodes'" >&2; exit 2; }
+  if [[ "$item" == *=* ]]; then
+    key=${item%=*} known=0
+    for policy in "${list[@]}"; do [ "$policy" = "$key" ] && known=1; done
+    ((known)) || { echo "benchmark_policies: --episodes names '$key', which is not in --policies $policies" >&2; exit 2; }
+    count[$key]=$n
+  else
+    default_count=$n
+  fi
+done
+for policy in "${list[@]}"; do
+  [ -n "${count[$policy]:-}" ] || count[$policy]=$default_count
+  [ -n "${count[$policy]}" ] || { echo "benchmark_policies: --episodes gives no count for '$policy' (add $policy=N or a plain N)" >&2; exit 2; }
+done
+
 [ -x "$bin/keepaway_player" ] || { echo "benchmark_policies: $bin/keepaway_player not found (build first or pass --bin)" >&2; exit 2; }
 if [ -z "$server_cmd" ]; then
   [ -x "$bin/minisim" ] || { echo "benchmark_policies: $bin/minisim not found (build first or pass --server-cmd)" >&2; exit 2; }
@@ -28,6 +63,8 @@ if [ -z "$server_cmd" ]; then
 else
   server_name=$(basename "${server_cmd%% *}")
 fi
+real_rcss=0
+case "$server_name" in rcssserver*) real_rcss=1 ;; esac
 out=${out:-"$root/benchmark_results/$(date -u +%Y%m%dT%H%M%SZ)"}
 mkdir -p "$out"
 source "$root/scripts/lib_match.sh"
@@ -36,68 +73,87 @@ pids=()
 cleanup() { for p in "${pids[@]}"; do kill "$p" 2>/dev/null || true; done; wait 2>/dev/null || true; }
 trap cleanup EXIT
 
-# Runs one policy for $episodes episodes; the .kwy log ends up in $out/<tag>.kwy.
+# Runs one policy for $3 episodes; the .kwy log ends up in $out/<tag>.kwy, its episode lines in $out/<tag>.episodes.
 run_policy() {
-  local policy=$1 tag=$2
+  local policy=$1 tag=$2 n=$3
   local work; work=$(mktemp -d)
   local port; port=$(ka_free_port)
-  local extra=()
+  local extra=() env_vars=()
   # minisim stops by itself after N episodes; a real rcssserver is stopped once its log has N lines.
-  if [ "$server_name" = minisim ]; then extra=(--max-episodes "$episodes" --seed "$seed"); fi
+  if [ "$server_name" = minisim ]; then extra=(--max-episodes "$n" --seed "$seed"); fi
+  # rcssserver writes its configuration files into ~/.rcssserver or $RCSS_CONF_DIR: keep them in the scratch dir.
+  if ((real_rcss)); then mkdir -p "$work/home"; env_vars=(HOME="$work/home" RCSS_CONF_DIR="$work/home"); fi
   # shellcheck disable=SC2046,SC2086
-  $server_cmd $(ka_classic_server_args "$port" "$work") server::keepaway_start=1 "${extra[@]}" >"$work/server.log" 2>&1 &
+  env "${env_vars[@]}" $server_cmd $(ka_classic_server_args "$port" "$work") server::keepaway_start=1 "${server_args[@]}" \
+    "${extra[@]}" >"$work/server.log" 2>&1 &
   local server=$!
   pids=("$server")
+  local names=(keeper1 keeper2 keeper3 taker1 taker2)
   sleep 0.5
   local i
   for i in 1 2 3; do
     "$bin/keepaway_player" --role keeper --keepers 3 --takers 2 --port "$port" --team keepers --policy "$policy" \
-      --seed $((seed * 100 + i)) --server-timeout-ms 2000 --log-level warn >"$work/keeper$i.log" 2>&1 &
+      --seed $((seed * 100 + i)) --server-timeout-ms 2000 --log-level warn "${player_args[@]}" >"$work/keeper$i.log" 2>&1 &
     pids+=("$!")
   done
   sleep 0.3
   for i in 1 2; do
     "$bin/keepaway_player" --role taker --keepers 3 --takers 2 --port "$port" --team takers \
-      --seed $((seed * 100 + 10 + i)) --server-timeout-ms 2000 --log-level warn >"$work/taker$i.log" 2>&1 &
+      --seed $((seed * 100 + 10 + i)) --server-timeout-ms 2000 --log-level warn "${player_args[@]}" >"$work/taker$i.log" 2>&1 &
     pids+=("$!")
   done
-  local kwy="$work/kwy.kwy"
+  local kwy="$work/kwy.kwy" j rc
   while kill -0 "$server" 2>/dev/null; do
-    if [ "$server_name" != minisim ] && [ -f "$kwy" ] && [ "$(grep -cv '^#' "$kwy")" -ge "$episodes" ]; then
+    if [ "$server_name" != minisim ] && [ -f "$kwy" ] && [ "$(grep -cv '^#' "$kwy")" -ge "$n" ]; then
       kill "$server" 2>/dev/null || true
       break
     fi
-    for p in "${pids[@]:1}"; do
-      kill -0 "$p" 2>/dev/null || { echo "benchmark_policies: a player exited early; see $work" >&2; cat "$work"/keeper1.log >&2; exit 1; }
+    for j in "${!names[@]}"; do
+      if ! kill -0 "${pids[j + 1]}" 2>/dev/null; then
+        rc=0; wait "${pids[j + 1]}" 2>/dev/null || rc=$?
+        echo "benchmark_policies: player ${names[j]} ($policy on $server_name) exited early (exit $rc); its log, $work/${names[j]}.log:" >&2
+        tail -20 "$work/${names[j]}.log" >&2
+        exit 1
+      fi
     done
     sleep 0.5
   done
-  wait "$server" 2>/dev/null || true
+  rc=0; wait "$server" 2>/dev/null || rc=$?
   for p in "${pids[@]:1}"; do wait "$p" 2>/dev/null || true; done
   pids=()
-  [ -f "$kwy" ] || { echo "benchmark_policies: no episode log for $policy; server log:" >&2; tail -20 "$work/server.log" >&2; exit 1; }
-  grep -v '^#' "$kwy" | head -n "$episodes" >"$out/$tag.episodes"
+  local got=0
+  [ -f "$kwy" ] && got=$(grep -cv '^#' "$kwy" || true)
+  if [ "$got" -lt "$n" ] || { [ "$server_name" = minisim ] && [ "$rc" -ne 0 ]; }; then
+    echo "benchmark_policies: server $server_name ($policy) exited (exit $rc) after $got of $n episodes; its log, $work/server.log:" >&2
+    # rcssserver prints its whole help after a bad option: show the error lines if there are any.
+    if grep -qi error "$work/server.log"; then grep -i error "$work/server.log" | head -10 >&2; else tail -20 "$work/server.log" >&2; fi
+    exit 1
+  fi
+  grep -v '^#' "$kwy" | head -n "$n" >"$out/$tag.episodes"
   cp "$kwy" "$out/$tag.kwy"
   rm -rf "$work"
 }
 
 csv="$out/benchmark.csv"
 echo "policy,episodes,mean_s,std_s,ci95_s,taken,out" >"$csv"
-IFS=, read -r -a list <<<"$policies"
+printf 'policy\tepisodes_file\n' >"$out/policies.tsv"
 for policy in "${list[@]}"; do
   tag=$(echo "$policy" | sed 's/^nn:.*\//nn_/; s/[^A-Za-z0-9_.-]/_/g')
-  echo "benchmark_policies: $policy, $episodes episodes on $server_name ..." >&2
+  echo "benchmark_policies: $policy, ${count[$policy]} episodes on $server_name ..." >&2
   t0=$(date +%s)
-  run_policy "$policy" "$tag"
+  run_policy "$policy" "$tag" "${count[$policy]}"
   echo "benchmark_policies: $policy done in $(( $(date +%s) - t0 )) s" >&2
   awk -F'\t' -v p="$policy" 'NF >= 5 { n++; d = $4 / 10; s += d; ss += d * d; c[$5]++ }
     END { m = s / n; v = n > 1 ? (ss - n * m * m) / (n - 1) : 0; if (v < 0) v = 0; sd = sqrt(v);
           printf "%s,%d,%.3f,%.3f,%.3f,%d,%d\n", p, n, m, sd, 1.96 * sd / sqrt(n), c["t"], c["o"] }' \
     "$out/$tag.episodes" >>"$csv"
+  printf '%s\t%s\n' "$policy" "$tag.episodes" >>"$out/policies.tsv"
 done
 
 echo
-echo "keeper policy benchmark: 3v2, 20 x 20, synchronous, $server_name ($(uname -m), $(nproc) cores)"
+extra_note=""
+((${#server_args[@]} + ${#player_args[@]})) && extra_note=" [${server_args[*]}${server_args[*]:+ }${player_args[*]}]"
+echo "keeper policy benchmark: 3v2, 20 x 20, synchronous, $server_name ($(uname -m), $(nproc) cores)$extra_note"
 awk -F, 'NR == 1 { printf "%-24s %8s %8s %8s %9s %7s %7s\n", "policy", "episodes", "mean s", "std s", "95% CI", "taken", "out"; next }
   { printf "%-24s %8d %8.2f %8.2f %9s %7d %7d\n", $1, $2, $3, $4, "+/-" sprintf("%.2f", $5), $6, $7 }' "$csv"
 echo "CSV: $csv"

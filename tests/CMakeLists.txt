@@ -16,6 +16,10 @@ add_subdirectory(minisim)
 add_subdirectory(keepaway_agent)
 add_subdirectory(trainer)
 add_subdirectory(integration)
+# The report of scripts/compare_servers.sh on synthetic episode logs (no server); needs Debian's python3-scipy etc. (setup.sh).
+add_test(NAME compare_servers_report_test
+         COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/scripts/test_compare_servers_report.py)
+set_tests_properties(compare_servers_report_test PROPERTIES TIMEOUT 120)
 if(KA_BUILD_BENCHMARKS)
   find_package(benchmark REQUIRED)
   add_subdirectory(bench)

@@ -110,21 +110,31 @@ void InProcessMatch::pump() {
 
 void InProcessMatch::connect_all() {
   started_ = true;
+  // keepaway_start -1: a trainer holds the server (eye on: every cycle waits for its (done)) while the players join,
+  // then starts play, as the process evaluator's and the golden test's trainer do over UDP.
+  const bool held = params_.server.keepaway_start < 0;
+  auto trainer = [&](const std::string& text) { server_->receive(ClientKind::kTrainer, kTrainerClient, text, now_ms_); };
+  if (held) {
+    trainer("(init (version " + std::to_string(options_.setup.protocol_version) + "))");
+    trainer("(eye on)");
+    server_->poll(now_ms_);
+  }
   // Players in order (keepers first: the first team joins the left side), each handshake completed before the next.
   for (std::size_t i = 0; i < agents_.size(); ++i) {
     server_->receive(ClientKind::kPlayer, static_cast<ClientId>(i + 1), agents_[i]->init_command(), now_ms_);
     pump();
     if (!agents_[i]->initialised()) throw std::runtime_error("in-process match: player " + std::to_string(i + 1) + " was refused");
     for (int c = 0; c < options_.join_cycles; ++c) {
+      if (held) trainer("(done)");
       server_->poll(now_ms_);
       pump();
       ++now_ms_;
     }
   }
-  // keepaway_start -1: the trainer starts play once everybody is connected, as the process evaluator's server is.
-  if (params_.server.keepaway_start < 0) {
-    server_->receive(ClientKind::kTrainer, kTrainerClient, "(init (version " + std::to_string(options_.setup.protocol_version) + "))", now_ms_);
-    server_->receive(ClientKind::kTrainer, kTrainerClient, "(start)", now_ms_);
+  if (held) {
+    trainer("(start)");
+    trainer("(eye off)");
+    trainer("(done)");
     pump();
   }
 }

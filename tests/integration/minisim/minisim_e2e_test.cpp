@@ -2,6 +2,7 @@
 // see / sense_body timing per mode, bad input, a vanishing client, determinism, command-line errors, clean exits.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <map>
 #include <regex>
 
@@ -98,12 +99,18 @@ TEST_P(Handshake, SameMessagesAndParametersAsRcssserver15) {
   EXPECT_EQ(key_count(got[1]), version == 15 ? 188 : 173);
   EXPECT_EQ(key_count(got[2]), version == 15 ? 29 : 24);
   expect_decodes(got);
-  // then every cycle: sense_body, a see in two cycles of three, think
+  // then every cycle: sense_body, a see in two cycles of three, think. The loop thinks once before its first step, and
+  // a see whose visual tick falls after a think arrives before the next sense_body.
+  std::vector<std::string> first;
+  ASSERT_TRUE(keeper.receive_until("(think)", &first));
+  keeper.send("(done)");
   std::map<std::string, int> counts;
   for (int cycle = 0; cycle < 30; ++cycle) {
     std::vector<std::string> seen;
     ASSERT_TRUE(keeper.receive_until("(think)", &seen));
-    EXPECT_EQ(head_of(seen.front()), "sense_body");
+    const auto body = std::find_if(seen.begin(), seen.end(), [](const std::string& m) { return head_of(m) != "see"; });
+    ASSERT_NE(body, seen.end());
+    EXPECT_EQ(head_of(*body), "sense_body");
     for (auto& s : seen) ++counts[head_of(s)];
     expect_decodes(seen);
     keeper.send("(turn 10)(done)");

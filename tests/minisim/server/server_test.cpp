@@ -95,8 +95,16 @@ TEST(Server, SynchronousCycleSendsSenseBodySeeThinkAndWaitsForDone) {
   Server server(params, 1, ServerOptions{}, out, nullptr);
   server.receive(ClientKind::kPlayer, 1, with_nul("(init Keepers (version 15))"), 0);
   const std::size_t base = out.sent[1].size();
+  // rcssserver's loop thinks at synch_offset, before its first step at simulator_step: the first think comes alone.
   server.poll(0);
   auto heads = out.heads(1, base);
+  ASSERT_EQ(heads.size(), 1u);
+  EXPECT_EQ(heads.front(), "think");
+  EXPECT_EQ(server.stats().cycles, 0);
+  server.receive(ClientKind::kPlayer, 1, with_nul("(done)"), 0);
+  const std::size_t second = out.sent[1].size();
+  server.poll(0);
+  heads = out.heads(1, second);
   ASSERT_FALSE(heads.empty());
   EXPECT_EQ(heads.front(), "sense_body");
   EXPECT_EQ(heads.back(), "think");
