@@ -10,16 +10,21 @@
 
 #include "minisim/core/episode_log.hpp"
 #include "minisim/core/match_params.hpp"
+#include "minisim/server/game_log_writer.hpp"
 #include "minisim/server/server.hpp"
 #include "minisim/server/server_config.hpp"
 #include "minisim/server/udp_front_end.hpp"
 
 namespace {
 
-std::string date_prefix(const std::string& format) {
+std::tm local_time_now() {
   const std::time_t now = std::time(nullptr);
   std::tm local{};
   localtime_r(&now, &local);
+  return local;
+}
+
+std::string date_prefix(const std::string& format, const std::tm& local) {
   char buf[128];
   const std::size_t n = std::strftime(buf, sizeof buf, format.c_str(), &local);
   return std::string(buf, n);
@@ -47,6 +52,7 @@ int main(int argc, char** argv) {
     return l;
   };
   auto log = make_logger("minisim");
+  const std::tm start_time = local_time_now();  // rcssserver's start time: dated log names, the result line
   try {
     const std::uint64_t seed = config.seed ? *config.seed : (static_cast<std::uint64_t>(std::random_device{}()) << 31) ^
                                                                 std::random_device{}();
@@ -67,15 +73,22 @@ int main(int argc, char** argv) {
     options.absent_after_missed = config.absent_after;
     server::Server srv(params, seed, options, front, make_logger("minisim.server"));
     if (params.server.keepaway && params.server.keepaway_logging) {
-      const std::string path = keepaway_log_path(params.server, date_prefix(params.server.log_date_format));
+      const std::string path = keepaway_log_path(params.server, date_prefix(params.server.log_date_format, start_time));
       const auto dir = std::filesystem::path(path).parent_path();
       if (!dir.empty()) std::filesystem::create_directories(dir);
       srv.set_episode_log(std::make_shared<EpisodeLog>(path));
       log->info("keepaway log {}", path);
     }
+    std::shared_ptr<server::GameLogWriter> game_log;
+    if (params.server.game_logging) {
+      game_log = server::GameLogWriter::open(params, start_time, make_logger("minisim.gamelog"));
+      srv.set_game_log(game_log);
+      log->info("game log {}", game_log->path());
+    }
     log->info("{} mode, {} ms cycles{}", params.server.synch_mode ? "synchronous" : "real-time", params.server.simulator_step,
               config.max_episodes > 0 ? ", stopping after " + std::to_string(config.max_episodes) + " episodes" : "");
     front.run(srv);
+    if (game_log) log->info("game log written to {}", game_log->finish(srv.simulation()));
     const auto& st = srv.stats();
     log->info("stopped at cycle {}: {} steps, {} episodes, {} datagrams in, {} out, {} bad commands, {} missed cycles",
               srv.simulation().state().time, st.cycles, srv.simulation().episodes_ended(), st.datagrams_in,

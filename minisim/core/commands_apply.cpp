@@ -75,9 +75,12 @@ void Simulation::apply_player_command(PlayerId id, const PlayerCommand& command,
                    p.kicked = true;
                    const PlayMode pm = state_.play_mode;
                    if (pm == PlayMode::kBeforeKickOff || pm == PlayMode::kTimeOver || pm == PlayMode::kAfterGoalLeft ||
-                       pm == PlayMode::kAfterGoalRight || pm == PlayMode::kOffSideLeft || pm == PlayMode::kOffSideRight)
+                       pm == PlayMode::kAfterGoalRight || pm == PlayMode::kOffSideLeft || pm == PlayMode::kOffSideRight) {
+                     p.kick_fault = true;
                      return;
+                   }
                    if (physics::kick(p, t, sp, state_.ball, c.power, c.dir_deg, streams_.physics)) ++p.counts.kick;
+                   else p.kick_fault = true;
                  },
                  [&](const cmd::Tackle&) {
                    if (frozen || !body()) return;

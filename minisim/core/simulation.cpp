@@ -125,7 +125,7 @@ void Simulation::update_stamina_all() {
 StepEvents Simulation::step(std::span<const PlayerCommands> commands) {
   StepEvents events;
   clear_heard();
-  for (auto& p : state_.players) p.kicked = p.tackled = false;
+  for (auto& p : state_.players) p.kicked = p.kick_fault = p.tackled = false;
   apply_commands(commands);
   const PlayMode pm = state_.play_mode;
   const bool stopped_mode = pm == PlayMode::kAfterGoalLeft || pm == PlayMode::kAfterGoalRight ||

@@ -55,6 +55,7 @@ struct PlayerState {
   int focus_unum = 0;
   int tackle_until = 0;           ///< time until which the player is frozen by a tackle
   bool kicked = false;            ///< kicked in the last step (the see's k mark)
+  bool kick_fault = false;        ///< that kick missed: ball not kickable or a stopped play mode (the game log's 0x4)
   bool tackled = false;           ///< tackled in the last step (the see's t mark)
   bool collided_ball = false, collided_player = false, collided_post = false;
   int vision_ms = 0;              ///< ms accumulated towards the next see

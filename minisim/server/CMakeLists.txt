@@ -2,6 +2,7 @@
 add_library(minisim_server
   command_parser.cpp
   encoders.cpp
+  game_log_writer.cpp
   server.cpp
   synch_schedule.cpp
   server_config.cpp

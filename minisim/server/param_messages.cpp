@@ -2,6 +2,7 @@
 #include "minisim/server/param_messages.hpp"
 
 #include <array>
+#include <span>
 #include <string_view>
 
 namespace minisim::server {
@@ -46,6 +47,12 @@ constexpr std::array kServerKeysV19{
     ExtraKey{"max_catch_angle", "90"},            ExtraKey{"min_catch_angle", "-90"},
 };
 
+// Keys rcssserver 15.0.1 tags 999 (serverparam.cpp): no client gets them, only its game log, with these values.
+constexpr std::array kServerKeysLogOnly{
+    ExtraKey{"coach_msg_file", "\"\""},
+    ExtraKey{"max_monitors", "-1"},
+};
+
 template <std::size_t N>
 bool in_version(const std::array<VersionedKey, N>& keys, std::string_view name, int version) {
   for (const auto& k : keys)
@@ -66,21 +73,35 @@ void append_pair(std::string& out, std::string_view name, std::string_view value
 bool server_param_in_version(std::string_view name, int version) { return in_version(kServerKeysAfter12, name, version); }
 bool player_param_in_version(std::string_view name, int version) { return in_version(kPlayerKeysAfter12, name, version); }
 
-std::string server_param_text(const rp::ServerParams& params, int version) {
+namespace {
+
+/// The table's keys of `version`, with `extras` (sorted by name) merged in rcssserver's alphabetical order.
+std::string server_param_text_with(const rp::ServerParams& params, int version, std::span<const ExtraKey> extras) {
   std::string out = "(server_param ";
   out.reserve(6000);
   std::size_t extra = 0;
   for (const auto& row : rp::server_param_table()) {
-    if (version >= 19)
-      while (extra < kServerKeysV19.size() && kServerKeysV19[extra].name < row.name) {
-        append_pair(out, kServerKeysV19[extra].name, kServerKeysV19[extra].value);
-        ++extra;
-      }
+    while (extra < extras.size() && extras[extra].name < row.name) {
+      append_pair(out, extras[extra].name, extras[extra].value);
+      ++extra;
+    }
     if (!server_param_in_version(row.name, version)) continue;
     append_pair(out, row.name, rp::param_text(params, row));
   }
+  for (; extra < extras.size(); ++extra) append_pair(out, extras[extra].name, extras[extra].value);
   out += ')';
   return out;
+}
+
+}  // namespace
+
+std::string server_param_text(const rp::ServerParams& params, int version) {
+  return server_param_text_with(params, version, version >= 19 ? std::span<const ExtraKey>(kServerKeysV19)
+                                                               : std::span<const ExtraKey>());
+}
+
+std::string server_param_log_text(const rp::ServerParams& params) {
+  return server_param_text_with(params, 15, kServerKeysLogOnly);
 }
 
 std::string player_param_text(const rp::PlayerParams& params, int version) {

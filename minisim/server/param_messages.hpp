@@ -17,6 +17,9 @@ bool player_param_in_version(std::string_view name, int version);
 
 /// (server_param (name value)...) with the key set of `version`; v19 adds rcssserver 19's extra keys.
 std::string server_param_text(const rcss::protocol::ServerParams& params, int version);
+/// The (server_param ...) line of rcssserver 15.0.1's game log: every key, the log-only ones (coach_msg_file,
+/// max_monitors) included.
+std::string server_param_log_text(const rcss::protocol::ServerParams& params);
 /// (player_param (name value)...) with the key set of `version`.
 std::string player_param_text(const rcss::protocol::PlayerParams& params, int version);
 /// (player_type (id N)(player_speed_max ...)...) in the form of `version`.

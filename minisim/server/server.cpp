@@ -10,6 +10,7 @@
 #include <variant>
 
 #include "minisim/server/encoders.hpp"
+#include "minisim/server/game_log_writer.hpp"
 #include "minisim/server/param_messages.hpp"
 
 namespace minisim::server {
@@ -390,11 +391,9 @@ std::int64_t Server::poll(std::int64_t now_ms) {
     run_synch_until_think(now_ms);
     return now_ms;
   }
-  // Nobody to wait for: free-run, except before kick-off with nobody connected (then at the idle period).
-  if (sessions_.empty() && sim_->state().play_mode == PlayMode::kBeforeKickOff) {
-    if (now_ms < next_cycle_ms_) return next_cycle_ms_;
-    next_cycle_ms_ = now_ms + options_.idle_cycle_ms;
-  }
+  // Nobody to wait for: free-run, except before kick-off with nobody connected: then the loop waits, so that the
+  // first client always meets the same point of the loop and a held kick-off repeats exactly.
+  if (sessions_.empty() && sim_->state().play_mode == PlayMode::kBeforeKickOff) return now_ms + options_.idle_cycle_ms;
   run_synch_until_think(now_ms);
   return now_ms;
 }
@@ -411,6 +410,7 @@ void Server::step(std::int64_t now_ms) {
     }
   const StepEvents events = sim_->step(batch);
   ++stats_.cycles;
+  if (game_log_) game_log_->write_cycle(*sim_);
   if (events.episode_end) {
     const auto& e = *events.episode_end;
     log_->debug("episode {}: {} -> {} ({} cycles, {})", e.episode, e.start, e.end, e.end - e.start, e.reason);

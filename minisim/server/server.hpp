@@ -22,6 +22,8 @@ class logger;
 
 namespace minisim::server {
 
+class GameLogWriter;
+
 /// A client's identity as the transport assigns it (one per remote endpoint and port).
 using ClientId = std::uint32_t;
 
@@ -72,6 +74,8 @@ class Server {
 
   /// Sets the keepaway episode log (passed on to the Simulation).
   void set_episode_log(std::shared_ptr<EpisodeLog> log);
+  /// Sets the game log (.rcg) written after every step. May be null.
+  void set_game_log(std::shared_ptr<GameLogWriter> log) { game_log_ = std::move(log); }
   const Simulation& simulation() const { return *sim_; }
   const ServerStats& stats() const { return stats_; }
   /// Number of connected players.
@@ -115,6 +119,7 @@ class Server {
   Outbox& outbox_;
   std::shared_ptr<spdlog::logger> log_;
   std::unique_ptr<Simulation> sim_;
+  std::shared_ptr<GameLogWriter> game_log_;
   CommandParser parser_;
   ParsedCommands parsed_;
   std::unordered_map<ClientId, Session> sessions_;

@@ -277,6 +277,21 @@ TEST(Minisim, CommandLineErrors) {
   EXPECT_TRUE(named);
 }
 
+TEST(Minisim, GameLogDirectoryThatCannotBeCreatedExitsWith1) {
+  TempDir dir("minisim_e2e");
+  std::ofstream(dir.path() / "file") << "not a directory";
+  const std::string bad = (dir.path() / "file" / "logs").string();
+  const int port = ka::test::free_port_triple();
+  ChildProcess p({kMinisim, "server::game_logging=true", "server::game_log_dir=" + bad, "server::keepaway_logging=false",
+                  "server::port=" + std::to_string(port), "server::coach_port=" + std::to_string(port + 1),
+                  "server::olcoach_port=" + std::to_string(port + 2)},
+                 dir.path() / "out.txt", dir.path());
+  EXPECT_EQ(p.wait_for(std::chrono::seconds(10)), 1);
+  const std::string out = ka::test::slurp(dir.path() / "out.txt");
+  EXPECT_NE(out.find(bad), std::string::npos) << out;
+  EXPECT_NE(out.find("server::game_log_dir"), std::string::npos) << out;
+}
+
 TEST(Minisim, CleanExitOnSigterm) {
   Minisim server;
   server.process->signal(SIGTERM);

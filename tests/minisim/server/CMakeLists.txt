@@ -6,4 +6,10 @@ ka_add_test(minisim_server_test
     server_test.cpp
     server_config_test.cpp
     encoders_test.cpp
+    game_log_writer_test.cpp
+  LIBS minisim_server)
+
+# minisim's synchronous cycle against rcssserver 15.0.1 recordings of our agents (tests/data/rcssserver15/our_agents).
+ka_add_test(minisim_synch_replay_test
+  SOURCES synch_replay_test.cpp
   LIBS minisim_server)
