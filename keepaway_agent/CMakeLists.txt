@@ -1,7 +1,8 @@
-# keepaway library (features, SMDP loop, roles, policies, policy files) and the keepaway_player executable.
+# keepaway library (features, SMDP loop, roles, policies, policy files, belief errors) and the keepaway_player and belief_errors executables.
 add_library(keepaway
   actions.cpp
   agent.cpp
+  belief_errors.cpp
   keeper.cpp
   policy.cpp
   policy_file.cpp
@@ -15,3 +16,6 @@ target_link_libraries(keepaway PUBLIC ka_options rcss_client rcss_protocol nlohm
 
 add_executable(keepaway_player main.cpp)
 target_link_libraries(keepaway_player PRIVATE keepaway CLI11::CLI11)
+
+add_executable(belief_errors belief_errors_main.cpp)
+target_link_libraries(belief_errors PRIVATE keepaway CLI11::CLI11)

@@ -161,8 +161,8 @@ void Simulation::change_play_mode(PlayMode mode, StepEvents* events) {
   if (mode != PlayMode::kAfterGoalLeft && mode != PlayMode::kAfterGoalRight) say_referee(play_mode_name(mode));
 }
 
+// What the referee says on a trainer's command joins the hear lists of the cycle (the Server sends the new lines).
 bool Simulation::apply_trainer(const TrainerCommand& command) {
-  clear_heard();
   return std::visit(
       Overloaded{
           [&](const trainer_cmd::MoveBall& c) {

@@ -271,13 +271,13 @@ void Server::handle_coach(ClientId client, Session& s, const cmd::ClientCommand&
   } else if (std::holds_alternative<cmd::Start>(c)) {
     send(client, "(ok start)");
     start_requested_ = true;
-    try_start(0);
+    try_start(0, false);
   } else if (const auto* mode = std::get_if<cmd::ChangeMode>(&c)) {
     if (mode->mode == PlayMode::kPlayOn && sim_->can_start() != StartStatus::kReady &&
         sim_->can_start() != StartStatus::kAlreadyStarted) {
       send(client, "(ok change_mode)");
       start_requested_ = true;  // play_on waits for keepers and takers, as (start) does
-      try_start(0);
+      try_start(0, false);
     } else if (apply_trainer(*mode)) {
       send(client, "(ok change_mode)");
     } else {
@@ -332,7 +332,7 @@ void Server::send_hear(ClientId client, const Session& s, const AuralSensation& 
   send(client, text_);
 }
 
-void Server::try_start(std::int64_t now_ms) {
+void Server::try_start(std::int64_t now_ms, bool in_step) {
   const auto& sp = params_.server;
   const bool timed = sp.keepaway && sp.keepaway_start >= 0 && started_clock_ &&
                      now_ms - first_step_ms_ >= static_cast<std::int64_t>(sp.keepaway_start) * 1000;
@@ -343,7 +343,10 @@ void Server::try_start(std::int64_t now_ms) {
   }
   const StartStatus status = sim_->can_start();
   if (status == StartStatus::kReady) {
-    apply_trainer(cmd::Start{});
+    // Inside a step (rcssserver's referee starts play during the step, the clock still at 0) the play_on joins that
+    // step's referee hears; on a trainer's command it is heard at once.
+    if (in_step) sim_->apply_trainer(cmd::Start{});
+    else apply_trainer(cmd::Start{});
     start_requested_ = false;
     log_->info("kick off at cycle {}", sim_->state().time);
   } else if (status == StartStatus::kAlreadyStarted) {
@@ -399,7 +402,6 @@ std::int64_t Server::poll(std::int64_t now_ms) {
 }
 
 void Server::step(std::int64_t now_ms) {
-  try_start(now_ms);
   std::vector<PlayerCommands> batch;
   batch.reserve(pending_.size());
   for (auto& p : pending_)
@@ -410,6 +412,7 @@ void Server::step(std::int64_t now_ms) {
     }
   const StepEvents events = sim_->step(batch);
   ++stats_.cycles;
+  try_start(now_ms, true);
   if (game_log_) game_log_->write_cycle(*sim_);
   if (events.episode_end) {
     const auto& e = *events.episode_end;

@@ -107,7 +107,7 @@ class Server {
   void send_synch_visuals();
   void send_coach_visuals();
   void send_think();
-  void try_start(std::int64_t now_ms);
+  void try_start(std::int64_t now_ms, bool in_step);
   bool apply_trainer(const TrainerCommand& command);
   void send_hear(ClientId client, const Session& s, const AuralSensation& a);
   bool all_done() const;

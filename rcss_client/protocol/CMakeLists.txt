@@ -12,6 +12,7 @@ add_library(rcss_protocol
   decode_util.cpp
   decoder.cpp
   format_g.cpp
+  game_log_reader.cpp
   landmarks.cpp
   params.cpp
   sexpr.cpp
