@@ -11,6 +11,8 @@ std::vector<std::string> classic_keepaway_tokens() {
       "server::stamina_inc_max=3500",     "server::synch_offset=80",
       "server::visible_angle=360",        "server::drop_ball_time=0",
       "server::game_logging=false",       "server::text_logging=false",
+      // the trainer that starts play (and holds the clock on minisim) is an offline coach: rcssserver takes one only so
+      "server::coach_w_referee=true",
   };
 }
 

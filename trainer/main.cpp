@@ -50,7 +50,7 @@ int main(int argc, char** argv) {
   std::string resume_dir;
   std::string server_cmd;
   std::string player_cmd;
-  std::string connect_wait = "sockets";
+  std::string connect_wait;  // empty: sockets on minisim, gap with --rcssserver
   std::string kickoff;  // empty: held on minisim, trainer with --rcssserver
   std::string log_level = "info";
   std::string work_dir;
@@ -132,8 +132,9 @@ int main(int argc, char** argv) {
   app.add_option("--work-dir", work_dir, "directory of match logs (default: RUN/matches)");
   app.add_flag("--keep-logs", ev.process.keep_logs, "keep the logs of successful matches too");
   app.add_option("--taker-policy", ev.process.taker_policy, "takers' --policy")->capture_default_str();
-  app.add_option("--connect-wait", connect_wait, "sockets (wait for each connection) or gap (fixed pauses)")
-      ->capture_default_str();
+  app.add_option("--connect-wait", connect_wait,
+                 "sockets (wait for each connection: the default on minisim, which opens a socket per client) or gap "
+                 "(fixed pauses: the default with --rcssserver, whose client sockets exist before the clients)");
   app.add_option("--kickoff", kickoff,
                  "held (default on minisim: connect as trainer with (eye on) first, whose pending (done) holds the "
                  "synchronous clock while the players join one by one, then (start): a result depends only on the "
@@ -158,6 +159,7 @@ int main(int argc, char** argv) {
   log->set_level(spdlog::level::from_str(log_level));
   try {
     if (out_dir.empty() == resume_dir.empty()) throw CLI::ValidationError("give exactly one of --out DIR, --resume DIR");
+    if (connect_wait.empty()) connect_wait = rcssserver ? "gap" : "sockets";
     if (connect_wait != "sockets" && connect_wait != "gap") {
       throw CLI::ValidationError("--connect-wait " + connect_wait + " is not known (allowed: sockets, gap)");
     }

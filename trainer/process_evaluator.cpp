@@ -143,11 +143,15 @@ std::vector<std::string> ProcessEvaluator::server_command(const EvalRequest& req
   classic.push_back("server::keepaway_log_fixed=true");
   classic.push_back("server::keepaway_log_dated=false");
   classic.push_back(std::string("server::keepaway_log_fixed_name=") + kLogName);
-  classic.push_back("server::random_seed=" + std::to_string(seed));
   argv.insert(argv.end(), classic.begin(), classic.end());
   argv.insert(argv.end(), options_.server_args.begin(), options_.server_args.end());
   if (options_.minisim_flags) {
-    argv.insert(argv.end(), {"--max-episodes", std::to_string(request.episodes), "--seed", std::to_string(seed)});
+    // rcssserver 15.0.1 has no server::random_seed (its noise is seeded from the clock): minisim only.
+    argv.insert(argv.end(), {"server::random_seed=" + std::to_string(seed), "--max-episodes",
+                             std::to_string(request.episodes), "--seed", std::to_string(seed)});
+  } else {
+    // rcssserver writes server.conf, player.conf and CSVSaver.conf under HOME / RCSS_CONF_DIR: keep them in the match.
+    argv.insert(argv.begin(), {"env", "HOME=" + log_dir.string(), "RCSS_CONF_DIR=" + log_dir.string()});
   }
   if (options_.kickoff == Kickoff::kHeld) {
     const auto ms = static_cast<long long>(std::ceil(attempt_timeout_s(request) * 1000.0));
@@ -243,17 +247,16 @@ ProcessEvaluator::Attempt ProcessEvaluator::run_attempt_(const EvalRequest& requ
         count_connections = false;
       }
     }
+  } else if (!wait_until([&] { return udp_port_in_use(ports[0]); }, options_.connect_timeout_s)) {
+    // Players started before the server listens would find nobody (whichever way connections are then awaited).
+    if (auto e = server.poll()) return fail("the server exited at start-up (" + e->describe() + ")");
+    log_->warn("match {}: the server did not bind port {} within {} s; launching players anyway", request.label,
+               ports[0], options_.connect_timeout_s);
+    count_connections = false;
   } else if (count_connections) {
-    if (!wait_until([&] { return udp_port_in_use(ports[0]); }, options_.connect_timeout_s)) {
-      if (auto e = server.poll()) return fail("the server exited at start-up (" + e->describe() + ")");
-      log_->warn("match {}: the server did not bind port {} within {} s; launching players anyway", request.label,
-                 ports[0], options_.connect_timeout_s);
-      count_connections = false;
-    } else {
-      wait_until([&] { return udp_port_in_use(ports[1]) && udp_port_in_use(ports[2]); }, 0.2);
-      baseline = count_sockets(server.pid());
-      if (baseline < 0) count_connections = false;
-    }
+    wait_until([&] { return udp_port_in_use(ports[1]) && udp_port_in_use(ports[2]); }, 0.2);
+    baseline = count_sockets(server.pid());
+    if (baseline < 0) count_connections = false;
   }
 
   const int total = options_.keepers + options_.takers;

@@ -14,5 +14,6 @@ add_library(minisim_core
   referee.cpp
   episode_log.cpp
   state_hash.cpp
+  show_state.cpp
 )
 target_link_libraries(minisim_core PUBLIC rcss_protocol spdlog::spdlog)

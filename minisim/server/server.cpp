@@ -159,6 +159,13 @@ void Server::handle_init(ClientKind kind, ClientId client, std::string_view data
     return;
   }
   if (kind == ClientKind::kTrainer) {
+    if (!params_.server.coach && !params_.server.coach_w_referee) {
+      // rcssserver (src/netif.cpp) takes an offline coach only in coach mode or with server::coach_w_referee=true.
+      log_->warn("client {}: refused a trainer: neither server::coach nor server::coach_w_referee is on", client);
+      send(client, "(error connected_offline_coach_without_coach_mode)");
+      outbox_.drop(client);
+      return;
+    }
     for (const auto& [other, os] : sessions_)
       if (os.kind == ClientKind::kTrainer) {
         send(client, "(error already_have_offline_coach)");

@@ -1,11 +1,12 @@
 #!/usr/bin/env bash
 # Records our agents (3 hand keepers, 2 takers) on rcssserver 15.0.1 or minisim: the game log, every player's debug
-# log, and keeper 1's and taker 1's datagrams as "< CYCLE TEXT" / "> CYCLE TEXT", all cut at game time --cycles.
+# log, and keeper 1's and taker 1's datagrams (all five players' with --trace-all) as "< CYCLE TEXT" / "> CYCLE TEXT",
+# all cut at game time --cycles.
 # Usage: scripts/dev/record_our_agents.sh --out DIR [--server rcssserver|minisim] [--offset MS] [--cycles N]
-#        [--seed S] [--bin DIR]
+#        [--seed S] [--bin DIR] [--trace-all]
 set -euo pipefail
 cd "$(dirname "$0")/../.."
-out="" server=rcssserver offset=80 cycles=150 seed=1 bin=build/bin
+out="" server=rcssserver offset=80 cycles=150 seed=1 bin=build/bin trace_all=0
 while (($#)); do
   case "$1" in
     --out) out=$2; shift 2 ;;
@@ -14,7 +15,8 @@ while (($#)); do
     --cycles) cycles=$2; shift 2 ;;
     --seed) seed=$2; shift 2 ;;
     --bin) bin=$2; shift 2 ;;
-    -h|--help) sed -n '2,5p' "$0"; exit 0 ;;
+    --trace-all) trace_all=1; shift ;;
+    -h|--help) sed -n '2,6p' "$0"; exit 0 ;;
     *) echo "record_our_agents: unknown argument '$1' (see --help)" >&2; exit 2 ;;
   esac
 done
@@ -49,11 +51,13 @@ player() {  # role team name level seed
   pids+=("$!")
   sleep 0.1
 }
+others=debug traced="keeper1 taker1"
+if ((trace_all)); then others=trace traced="keeper1 keeper2 keeper3 taker1 taker2"; fi
 player keeper keepers keeper1 trace $((seed * 10 + 1))
-player keeper keepers keeper2 debug $((seed * 10 + 2))
-player keeper keepers keeper3 debug $((seed * 10 + 3))
+player keeper keepers keeper2 "$others" $((seed * 10 + 2))
+player keeper keepers keeper3 "$others" $((seed * 10 + 3))
 player taker takers taker1 trace $((seed * 10 + 6))
-player taker takers taker2 debug $((seed * 10 + 7))
+player taker takers taker2 "$others" $((seed * 10 + 7))
 players=("${pids[@]:1}")
 # Past game time $cycles + 20 the players are paused, so that the server waits for their (done) instead of writing the
 # game log, and only then is the server stopped: stopped while it writes a show, rcssserver leaves that line cut short.
@@ -79,8 +83,8 @@ for who in keeper1 keeper2 keeper3 taker1 taker2; do
 done
 # "[12:00:00.000] [keepaway] [trace] recv TEXT" -> "< CYCLE TEXT", CYCLE the time of the last sense_body. The agent
 # does not trace its (init ...) and (done): they are put back (the init first, a done after each think's commands).
-for who in keeper1 taker1; do
-  team=keepers; [ "$who" = taker1 ] && team=takers
+for who in $traced; do
+  team=keepers; [[ "$who" = taker* ]] && team=takers
   awk -v team="$team" 'BEGIN { print "> 0 (init " team " (version 15))" }
     { i = index($0, "] [trace] "); if (!i) next; s = substr($0, i + 10)
       if (done && s !~ /^send /) { print "> " c + 0 " (done)"; done = 0 }

@@ -30,6 +30,7 @@ struct Fixture {
     sp.synch_mode = true;
     sp.keepaway = true;
     sp.keepaway_logging = false;
+    sp.coach_w_referee = true;
     return minisim::MatchParams::build(sp, rcss::protocol::PlayerParams{}, 1);
   }
   minisim::MatchParams params;

@@ -61,6 +61,7 @@ void BM_SynchCycleInProcess(benchmark::State& state) {
   sp.synch_mode = true;
   sp.keepaway = true;
   sp.keepaway_logging = false;
+  sp.coach_w_referee = true;  // the trainer below is an offline coach
   sp.visible_angle = static_cast<double>(state.range(0));
   const auto params = minisim::MatchParams::build(sp, rcss::protocol::PlayerParams{}, 1);
   NullOutbox out;

@@ -4,7 +4,9 @@
 #include <signal.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <cctype>
+#include <cstdlib>
 #include <chrono>
 #include <filesystem>
 #include <fstream>
@@ -169,6 +171,32 @@ TEST_F(TrainerCli, EndToEndOnMinisim) {
   EXPECT_GE(result.at("episodes").get<int>(), 6 * 2 + 2 * 6 * 1 + 2 * 2);  // pre + generations + post (+ re-checks)
   EXPECT_NO_THROW(keepaway::load_policy_file(out / "best_policy.json"));
   EXPECT_NE(slurp(out / "checkpoint.json").find("\"held\""), std::string::npos);  // minisim's default kick-off
+#endif
+}
+
+// Needs a real rcssserver: RCSSSERVER=/path/to/rcssserver (CI has none, so there it says it was skipped).
+TEST_F(TrainerCli, ShortRunOnRcssserverCheckpointsAndResumes) {
+#ifndef KA_HAVE_MINISIM
+  GTEST_SKIP() << "keepaway_player is not built";
+#else
+  const char* rcss = std::getenv("RCSSSERVER");
+  if (rcss == nullptr || *rcss == '\0') GTEST_SKIP() << "RCSSSERVER is not set: no real rcssserver to train on";
+  const fs::path out = root_ / "run";
+  ASSERT_EQ(run({"--out", out.string(), "--evaluator", "process", "--rcssserver", "--server-cmd", rcss, "--seed", "5",
+                 "--population", "4", "--generations", "2", "--nb", "2", "--nd", "1", "--na", "2", "--best-list", "2",
+                 "--jobs", "2", "--match-timeout", "60", "--stop-after-generation", "1", "--plot-script", KA_PLOT_SCRIPT},
+                "part"),
+            0)
+      << output("part");
+  ASSERT_TRUE(fs::exists(out / "checkpoint.json"));
+  EXPECT_FALSE(fs::exists(out / "result.json"));
+  ASSERT_EQ(run({"--resume", out.string()}, "resume"), 0) << output("resume");
+  const auto result = nlohmann::json::parse(slurp(out / "result.json"));
+  EXPECT_GT(result.at("best_fitness").get<double>(), 0.0);
+  EXPECT_NO_THROW(keepaway::load_policy_file(out / "best_policy.json"));
+  const std::string csv = slurp(out / "generations.csv");
+  EXPECT_EQ(std::count(csv.begin(), csv.end(), '\n'), 1 + 3) << csv;  // header, generations 0..2
+  EXPECT_NE(slurp(out / "checkpoint.json").find("\"trainer\""), std::string::npos);  // rcssserver's kick-off
 #endif
 }
 

@@ -52,6 +52,7 @@ MatchParams make_params(bool synch, bool keepaway = true) {
   sp.half_time = -1;
   sp.use_offside = false;
   sp.forbid_kick_off_offside = false;
+  sp.coach_w_referee = true;  // the tests' trainers are offline coaches
   return MatchParams::build(sp, rp::PlayerParams{}, 1);
 }
 
@@ -87,6 +88,20 @@ TEST(Server, HandshakeOrderAsTheTranscript) {
   server.receive(ClientKind::kPlayer, 7, with_nul("(init Keepers (version 19))"), 0);
   EXPECT_EQ(out.sent[7].at(21), "(ok synch_see)");
   EXPECT_EQ(server.player_count(), 4);
+}
+
+TEST(Server, RefusesATrainerOutsideCoachModeAsRcssserver) {
+  rp::ServerParams sp;
+  sp.synch_mode = true;
+  sp.keepaway = true;
+  const MatchParams params = MatchParams::build(sp, rp::PlayerParams{}, 1);
+  RecordingOutbox out;
+  Server server(params, 1, ServerOptions{}, out, nullptr);
+  server.receive(ClientKind::kTrainer, 4, with_nul("(init (version 15))"), 0);
+  ASSERT_EQ(out.sent[4].size(), 1u);
+  EXPECT_EQ(out.sent[4][0], "(error connected_offline_coach_without_coach_mode)");
+  server.receive(ClientKind::kPlayer, 1, with_nul("(init Keepers (version 15))"), 0);
+  EXPECT_EQ(out.sent[1][0], "(init l 1 before_kick_off)");  // players are not affected
 }
 
 TEST(Server, SynchronousCycleSendsSenseBodySeeThinkAndWaitsForDone) {

@@ -155,6 +155,7 @@ MatchParams classic_params(int synch_offset) {
   sp.stamina_inc_max = 3500;
   sp.synch_offset = synch_offset;
   sp.visible_angle = 360;
+  sp.coach_w_referee = true;  // the harness's trainer is an offline coach
   return MatchParams::build(sp, rp::PlayerParams{}, 1);
 }
 
