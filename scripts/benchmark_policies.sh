@@ -2,22 +2,24 @@
 # Benchmarks keeper policies: N episodes each of 3v2 keepaway (classic set-up, synchronous mode) on minisim or any
 # rcssserver; prints a table (mean, std, 95 % CI, taken vs out) and writes it as CSV and a bar chart PNG.
 # Usage: scripts/benchmark_policies.sh [--episodes N|POLICY=N,...] [--policies hold,random,hand,nn:FILE]
-#          [--server-cmd CMD] [--server-arg TOKEN]... [--player-arg ARG]... [--out DIR] [--bin DIR] [--seed S]
+#          [--server-cmd CMD] [--server-arg TOKEN]... [--player-arg ARG]... [--matches M] [--out DIR] [--bin DIR] [--seed S]
 #   --episodes   one count for every policy, or per policy (hold=1000,random=1000,hand=500; a plain N in the list
 #                is the count of the policies not named)
 #   --server-arg a server token (e.g. server::synch_offset=60), given after the classic set-up so that it wins
 #   --player-arg an extra flag for every keepaway_player (e.g. --no-say); flags the script sets cannot be repeated
+#   --matches    split each policy's episodes over M matches (default 10): the players' see timers fall against
+#                each other as they happen to join, which sets much of a match's mean, so one match is not a sample
 #   A real rcssserver (command named rcssserver*) gets a scratch HOME and RCSS_CONF_DIR, removed afterwards.
-#   Output in DIR: benchmark.csv, benchmark.png, per policy <tag>.kwy and <tag>.episodes (the .kwy episode lines:
+#   Output in DIR: benchmark.csv, benchmark.png, per policy and match <tag>.<m>.kwy, per policy <tag>.episodes (the .kwy episode lines:
 #   episode, start, end, duration in 100 ms cycles, o|t), and policies.tsv (policy, its .episodes file).
 set -euo pipefail
 root="$(cd "$(dirname "$0")/.." && pwd)"
-episodes=500 policies=hold,random,hand server_cmd="" out="" bin="$root/build/bin" seed=1
+episodes=500 policies=hold,random,hand server_cmd="" out="" bin="$root/build/bin" seed=1 matches=10
 server_args=() player_args=()
-usage() { sed -n '2,12p' "$0" | sed 's/^# \{0,1\}//'; }
+usage() { sed -n '2,14p' "$0" | sed 's/^# \{0,1\}//'; }
 while (($#)); do
   case "$1" in
-    --episodes|--policies|--server-cmd|--server-arg|--player-arg|--out|--bin|--seed)
+    --episodes|--policies|--server-cmd|--server-arg|--player-arg|--matches|--out|--bin|--seed)
       (($# >= 2)) || { echo "benchmark_policies: $1 needs a value" >&2; usage >&2; exit 2; } ;;&
     --episodes) episodes=$2; shift 2 ;;
     --policies) policies=$2; shift 2 ;;
@@ -27,10 +29,13 @@ while (($#)); do
     --out) out=$2; shift 2 ;;
     --bin) bin=$2; shift 2 ;;
     --seed) seed=$2; shift 2 ;;
+    --matches) matches=$2; shift 2 ;;
     -h|--help) usage; exit 0 ;;
     *) echo "benchmark_policies: unknown argument '$1'" >&2; usage >&2; exit 2 ;;
   esac
 done
+[[ "$matches" =~ ^[1-9][0-9]*$ ]] || { echo "benchmark_policies: --matches must be a positive integer, got '$matches'" >&2; exit 2; }
+[[ "$seed" =~ ^[0-9]+$ ]] || { echo "benchmark_policies: --seed must be a non-negative integer, got '$seed'" >&2; exit 2; }
 IFS=, read -r -a list <<<"$policies"
 ((${#list[@]})) || { echo "benchmark_policies: --policies is empty" >&2; exit 2; }
 
@@ -73,9 +78,10 @@ pids=()
 cleanup() { for p in "${pids[@]}"; do kill "$p" 2>/dev/null || true; done; wait 2>/dev/null || true; }
 trap cleanup EXIT
 
-# Runs one policy for $3 episodes; the .kwy log ends up in $out/<tag>.kwy, its episode lines in $out/<tag>.episodes.
-run_policy() {
-  local policy=$1 tag=$2 n=$3
+# Runs one match of policy $1 for $3 episodes with seed $4; appends its episode lines to $out/<tag>.episodes and keeps
+# its .kwy log as $out/<tag>.<match>.kwy ($5).
+run_match() {
+  local policy=$1 tag=$2 n=$3 seed=$4 match=$5
   local work; work=$(mktemp -d)
   local port; port=$(ka_free_port)
   local extra=() env_vars=()
@@ -129,9 +135,21 @@ run_policy() {
     if grep -qi error "$work/server.log"; then grep -i error "$work/server.log" | head -10 >&2; else tail -20 "$work/server.log" >&2; fi
     exit 1
   fi
-  grep -v '^#' "$kwy" | head -n "$n" >"$out/$tag.episodes"
-  cp "$kwy" "$out/$tag.kwy"
+  grep -v '^#' "$kwy" | head -n "$n" >>"$out/$tag.episodes"
+  cp "$kwy" "$out/$tag.$match.kwy"
   rm -rf "$work"
+}
+
+# Runs policy $1 for $3 episodes in $matches matches (seeds seed*1000 + match).
+run_policy() {
+  local policy=$1 tag=$2 n=$3 m k
+  local per=$(( (n + matches - 1) / matches )) left=$n
+  : >"$out/$tag.episodes"
+  for ((m = 1; m <= matches && left > 0; m++)); do
+    k=$(( left < per ? left : per ))
+    run_match "$policy" "$tag" "$k" $(( seed * 1000 + m )) "$m"
+    left=$(( left - k ))
+  done
 }
 
 csv="$out/benchmark.csv"

@@ -2,8 +2,10 @@
 #include "minisim/core/physics.hpp"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <numbers>
+#include <utility>
 
 namespace minisim::physics {
 namespace {
@@ -104,11 +106,12 @@ void move_object(Vec2& pos, Vec2& vel, Vec2& accel, double accel_max, double spe
     const double s = len(vel);
     if (s > speed_max) vel *= speed_max / s;
   }
+  // MPObject::noise: a vector of length U(0, rand |v|) in a direction U(-pi, pi) (not U(-r, r) per axis, which
+  // rcssserver 15 has commented out: that one is wider, up to sqrt(2) rand |v| with twice the variance).
   const double maxrnd = rand * len(vel);
   if (maxrnd > 0.0) {
-    const double nx = drand(rng, -maxrnd, maxrnd);
-    const double ny = drand(rng, -maxrnd, maxrnd);
-    vel += Vec2{nx, ny};
+    const double r = drand(rng, 0.0, maxrnd);
+    vel += polar_rad(r, drand(rng, -std::numbers::pi, std::numbers::pi));
   }
   pos += vel;
   vel *= decay;
@@ -117,8 +120,8 @@ void move_object(Vec2& pos, Vec2& vel, Vec2& accel, double accel_max, double spe
 
 namespace {
 
-// Pushes a and b apart around their midpoint so that they no longer overlap (Stadium::calcCollisionPos).
-void separate(Vec2& apos, double asize, Vec2& bpos, double bsize, std::mt19937_64& rng) {
+// Where a and b go so that they no longer overlap, pushed apart around their midpoint (Stadium::calcCollisionPos).
+std::pair<Vec2, Vec2> collision_pos(Vec2 apos, double asize, Vec2 bpos, double bsize, std::mt19937_64& rng) {
   const Vec2 mid = (apos + bpos) / 2.0;
   Vec2 mid2a = apos - mid;
   Vec2 mid2b = bpos - mid;
@@ -139,12 +142,27 @@ void separate(Vec2& apos, double asize, Vec2& bpos, double bsize, std::mt19937_6
     na = mid + mid2a;
     nb = mid + mid2b;
   }
-  apos = na;
-  bpos = nb;
+  return {na, nb};
 }
+
+/// The positions an object is sent to by the collisions of one pass (MPObject::collide), averaged at the pass's end.
+struct CollisionTarget {
+  Vec2 sum;
+  int count = 0;
+  void add(Vec2 p) {
+    sum += p;
+    ++count;
+  }
+  void move(Vec2& pos) const {
+    if (count > 0) pos = sum / static_cast<double>(count);
+  }
+};
 
 }  // namespace
 
+// As Stadium::collisions: each pass finds every overlapping ball-player and player-player pair at the pass's starting
+// positions, sends both objects of a pair apart, and moves each object to the mean of the positions its pairs sent
+// it to (so a player touching two others is not separated from one and then pushed into the other).
 void collisions(WorldState& w, const MatchParams& mp, std::mt19937_64& rng) {
   const ServerParams& sp = mp.server;
   const double bsize = sp.ball_size;
@@ -153,10 +171,13 @@ void collisions(WorldState& w, const MatchParams& mp, std::mt19937_64& rng) {
   bool ball_col = false;
   for (auto& p : ps) p.collided_ball = p.collided_player = false;
   std::uint32_t col_mask = 0;
+  std::array<CollisionTarget, 22> targets{};  // add_player keeps n <= 22
   bool col = false;
   int max_loop = 10;
   do {
     col = false;
+    CollisionTarget ball_target;
+    for (std::size_t i = 0; i < n; ++i) targets[i] = {};
     for (std::size_t i = 0; i < n; ++i) {
       PlayerState& p = ps[i];
       if (!p.enabled) continue;
@@ -167,7 +188,9 @@ void collisions(WorldState& w, const MatchParams& mp, std::mt19937_64& rng) {
         ball_col = true;
         col_mask |= 1u << i;
         if (w.play_mode == PlayMode::kPlayOn) {
-          separate(w.ball.pos, bsize, p.pos, psize, rng);
+          const auto [b, q] = collision_pos(w.ball.pos, bsize, p.pos, psize, rng);
+          ball_target.add(b);
+          targets[i].add(q);
         } else {
           Vec2 b2p;
           if (w.ball.pos == p.pos) {
@@ -176,7 +199,8 @@ void collisions(WorldState& w, const MatchParams& mp, std::mt19937_64& rng) {
             b2p = p.pos - w.ball.pos;
             b2p = b2p * ((bsize + psize + kEps) / len(b2p));
           }
-          p.pos = w.ball.pos + b2p;
+          ball_target.add(w.ball.pos);
+          targets[i].add(w.ball.pos + b2p);
         }
       }
     }
@@ -190,10 +214,14 @@ void collisions(WorldState& w, const MatchParams& mp, std::mt19937_64& rng) {
           col = true;
           ps[i].collided_player = ps[j].collided_player = true;
           col_mask |= (1u << i) | (1u << j);
-          separate(ps[i].pos, si, ps[j].pos, sj, rng);
+          const auto [a, b] = collision_pos(ps[i].pos, si, ps[j].pos, sj, rng);
+          targets[i].add(a);
+          targets[j].add(b);
         }
       }
     }
+    ball_target.move(w.ball.pos);
+    for (std::size_t i = 0; i < n; ++i) targets[i].move(ps[i].pos);
     --max_loop;
   } while (col && max_loop > 0);
   if (ball_col) w.ball.vel *= -0.1;

@@ -29,10 +29,12 @@ double kick_effective_rate(const PlayerState& p, const PlayerType& t, const Serv
 /// Applies (kick power dir) when kickable: queues the ball acceleration with kick_rand noise. Returns false if not.
 bool kick(const PlayerState& p, const PlayerType& t, const ServerParams& sp, BallState& b, double power, double dir_deg,
           std::mt19937_64& rng);
-/// Moves an object one cycle as MPObject::_inc: accel capped, speed capped, noise rand*|v|, pos += v, v *= decay.
+/// Moves an object one cycle as MPObject::_inc: accel capped, speed capped, noise (length U(0, rand*|v|), direction
+/// U(-pi, pi)), pos += v, v *= decay.
 void move_object(Vec2& pos, Vec2& vel, Vec2& accel, double accel_max, double speed_max, double rand, double decay,
                  std::mt19937_64& rng);
-/// Separates overlapping player-player and player-ball pairs as rcssserver's Stadium::collisions (v *= -0.1).
+/// Separates overlapping player-player and player-ball pairs as rcssserver's Stadium::collisions: each pass moves every
+/// object to the mean of the positions its overlapping pairs send it to; collided objects get v *= -0.1.
 void collisions(WorldState& w, const MatchParams& mp, std::mt19937_64& rng);
 /// Stamina, effort, recovery and capacity update at the end of a cycle (Player::updateStamina).
 void update_stamina(PlayerState& p, const PlayerType& t, const ServerParams& sp);

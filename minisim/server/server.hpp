@@ -43,6 +43,7 @@ struct ServerOptions {
   std::int64_t synch_timeout_ms = 1250; ///< synchronous mode: a cycle goes on without a client after this (ms)
   int absent_after_missed = 20;         ///< consecutive missed cycles after which a silent client is not waited for
   std::int64_t idle_cycle_ms = 100;     ///< synchronous mode with nobody connected before kick-off: cycle period (ms)
+  std::int64_t prekickoff_think_ms = 50;  ///< synchronous mode, game time 0: least ms between thinks (rcssserver's sleep)
   std::optional<std::uint64_t> episode_reseed;  ///< paired episodes (Simulation::set_episode_reseed); none: off
 };
 
@@ -134,6 +135,7 @@ class Server {
   std::int64_t first_step_ms_ = 0;
   std::int64_t next_cycle_ms_ = 0;
   std::int64_t think_sent_ms_ = 0;
+  std::int64_t next_think_ms_ = 0;             ///< before the clock starts: the earliest time of the next cycle
   bool think_outstanding_ = false;
   bool start_requested_ = false;
   bool start_wait_logged_ = false;

@@ -1,5 +1,8 @@
 // Per-step replay of rcssserver 15.0.1 (tests/data/rcssserver15/physics_replay): minisim, noise off, steps each
 // play_on show with the commands the five players sent and must land on the next show within rcssserver's noise.
+// The move is compared before the collisions (undone on both sides), the collisions by running minisim's resolution
+// on rcssserver's own pre-collision positions. KA_PHYSICS_REPLAY_DIR=DIR replays another recording
+// (scripts/dev/record_physics_replay.sh); KA_PHYSICS_REPLAY_VERBOSE=1 lists every residual out of bounds.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -14,6 +17,7 @@
 #include <tuple>
 #include <vector>
 
+#include "minisim/core/physics.hpp"
 #include "minisim/core/show_state.hpp"
 #include "minisim/core/simulation.hpp"
 #include "minisim/server/command_parser.hpp"
@@ -76,8 +80,14 @@ struct Replay {
   int steps = 0;             ///< steps compared
   int skipped_resets = 0;    ///< T+1 was a keepaway reset
   int kicks = 0, double_kicks = 0, dashes = 0, turns = 0, turns_moving = 0;
-  int ball_collisions = 0, player_collisions = 0;
+  int ball_collisions = 0, player_collisions = 0;  ///< steps with a ball collision; players marked collided
+  int collision_steps = 0;   ///< steps with any collision (rcssserver's or minisim's)
+  int multi_collision_steps = 0;  ///< steps where rcssserver marked three or more objects collided
+  int collision_flips = 0;   ///< players that collided on one server only (the noise decided)
+  int collisions_decided_by_rounding = 0;  ///< collision steps reproduced only from positions moved within rounding
   std::vector<std::string> count_mismatches;  ///< body commands minisim executed differently from rcssserver
+  std::vector<std::string> collision_mark_mismatches;  ///< rcssserver's collision marks not reproduced
+  std::vector<double> noise_ratio_ball, noise_ratio_player;  ///< |residual| / (rand |v'|), free moves
 };
 
 constexpr double kPosQuant = 3.0e-4;  ///< m: the show rounds positions and velocities to 1e-4 (input and output)
@@ -204,22 +214,36 @@ class PhysicsReplay {
     return Body::kNone;
   }
 
+  /// One object's state before the collisions of a step (after the move and the decay): position and velocity.
+  struct PreCollision {
+    Vec2 pos, vel;
+  };
+  /// Undoes the collision of a step: rcssserver (and minisim) set v *= -0.1 on a collided object after the decay, so
+  /// the velocity before it is vel / -0.1 and the position before it pos_T + vel / (-0.1 decay).
+  static PreCollision undo_collision(Vec2 pos_before, Vec2 pos_after, Vec2 vel_after, double decay, bool collided) {
+    if (!collided) return {pos_after, vel_after};
+    const Vec2 v = vel_after / -0.1;
+    return {pos_before + v / decay, v};
+  }
+
   void compare(int t, const rp::GameLogShow& show, const rp::GameLogShow& next, const WorldState& before,
                const std::map<PlayerId, std::vector<PlayerCommand>>& sent, const Simulation& sim, Replay& r) const {
     const WorldState& after = sim.state();
     const ServerParams& sp = noisy_.server;
+    const std::size_t n = before.players.size();
     // Kick noise bound of every kick rcssserver executed (kick_rand x power/max_power x (pos_rate + speed_rate)).
     double kick_noise = 0.0;
     int kicks = 0;
-    bool ball_col_rcss = false, ball_col_sim = false;
-    for (std::size_t i = 0; i < before.players.size(); ++i) {
+    bool ball_col_rcss = false;
+    std::vector<Body> body(n, Body::kNone);
+    for (std::size_t i = 0; i < n; ++i) {
       const PlayerState& p = before.players[i];
       const rp::GameLogPlayer* a = show.player(p.side, p.unum);
       const rp::GameLogPlayer* b = next.player(p.side, p.unum);
       if (!a || !b) continue;
       if (b->state & 0x400u) ball_col_rcss = true;
-      if (after.players[i].collided_ball) ball_col_sim = true;
-      if (executed(*a, *b) != Body::kKick) continue;
+      body[i] = executed(*a, *b);
+      if (body[i] != Body::kKick) continue;
       ++kicks;
       const PlayerType& type = noisy_.types[static_cast<std::size_t>(p.type)];
       double power = 0.0;
@@ -238,54 +262,75 @@ class PhysicsReplay {
     }
     r.kicks += kicks;
     if (kicks >= 2) ++r.double_kicks;
-    const bool ball_col = ball_col_rcss || ball_col_sim;
-    if (ball_col) ++r.ball_collisions;
+    bool ball_col_sim = false, any_col = ball_col_rcss;
+    for (const auto& p : after.players) {
+      ball_col_sim = ball_col_sim || p.collided_ball;
+      any_col = any_col || p.collided_ball || p.collided_player;
+    }
+    for (std::size_t i = 0; i < n; ++i)
+      if (const auto* b = next.player(before.players[i].side, before.players[i].unum); b && (b->state & 0xC00u))
+        any_col = true;
+    if (ball_col_rcss || ball_col_sim) ++r.ball_collisions;
+
+    // 1. The move (commands, accel, speed caps, decay), compared before the collisions: positions within the noise.
+    const double bq = 5.0e-5 / 0.1;  // the show's velocity rounding, seen through an undone collision
+    const PreCollision ball_sim =
+        undo_collision(before.ball.pos, after.ball.pos, after.ball.vel, sp.ball_decay, ball_col_sim);
+    const PreCollision ball_rcss =
+        undo_collision(before.ball.pos, next.ball_pos, next.ball_vel, sp.ball_decay, ball_col_rcss);
     {
-      // Ball: v' (after the accel, before noise and decay) from minisim's result; noise <= ball_rand |v'| per axis.
-      const double vnext = std::sqrt(after.ball.vel.norm2());
-      const double vprime = vnext / (sp.ball_decay * (ball_col_sim ? 0.1 : 1.0)) + kick_noise;
+      const double vprime = std::sqrt(ball_sim.vel.norm2()) / sp.ball_decay + kick_noise;
       const double noise = sp.ball_rand * vprime + kick_noise;
-      const double vel_factor = sp.ball_decay;
       std::string situation = kicks == 0 ? "ball free" : kicks == 1 ? "ball kick1" : "ball kick2+";
       if (kicks > 0 && std::sqrt(before.ball.vel.norm2()) > 1.0) situation += " fast";
-      add(r, t, "b", "pos", situation, ball_col, axis_max(after.ball.pos - next.ball_pos),
-          noise * (1.0 + kRelMargin) + kPosQuant);
-      add(r, t, "b", "vel", situation, ball_col, axis_max(after.ball.vel - next.ball_vel),
-          vel_factor * noise * (1.0 + kRelMargin) + kPosQuant);
+      const bool col = ball_col_rcss || ball_col_sim;
+      const double q = (ball_col_rcss || ball_col_sim ? bq / sp.ball_decay : 0.0);
+      add(r, t, "b", "pos", situation, col, axis_max(ball_sim.pos - ball_rcss.pos),
+          noise * (1.0 + kRelMargin) + kPosQuant + q);
+      add(r, t, "b", "vel", situation, col, axis_max(ball_sim.vel - ball_rcss.vel),
+          sp.ball_decay * noise * (1.0 + kRelMargin) + kPosQuant + (col ? bq : 0.0));
+      if (kicks == 0 && !col && sp.ball_rand * vprime > 0.01)
+        r.noise_ratio_ball.push_back(std::sqrt((ball_sim.pos - ball_rcss.pos).norm2()) / (sp.ball_rand * vprime));
     }
-    for (std::size_t i = 0; i < before.players.size(); ++i) {
+    std::vector<PreCollision> pre_rcss(n);
+    for (std::size_t i = 0; i < n; ++i) {
       const PlayerState& p0 = before.players[i];
       const PlayerState& p1 = after.players[i];
       const rp::GameLogPlayer* a = show.player(p0.side, p0.unum);
       const rp::GameLogPlayer* b = next.player(p0.side, p0.unum);
       if (!a || !b) continue;
       const std::string who = std::string(p0.side == Side::kLeft ? "l " : "r ") + std::to_string(p0.unum);
-      const Body body = executed(*a, *b);
       const Body body_sim = executed_sim(p0.counts, p1.counts);
-      if (body != body_sim)
-        r.count_mismatches.push_back(std::to_string(t) + " " + who + ": rcssserver " + body_name(body) + ", minisim " +
-                                     body_name(body_sim));
-      const bool pcol_rcss = (b->state & 0x800u) != 0, pcol_sim = p1.collided_player;
-      const bool bcol = (b->state & 0x400u) != 0 || p1.collided_ball;
-      const bool col = pcol_rcss || pcol_sim || bcol;
-      if (pcol_rcss || pcol_sim) ++r.player_collisions;
+      if (body[i] != body_sim)
+        r.count_mismatches.push_back(std::to_string(t) + " " + who + ": rcssserver " + body_name(body[i]) +
+                                     ", minisim " + body_name(body_sim));
       const PlayerType& type = noisy_.types[static_cast<std::size_t>(p0.type)];
+      const bool col_rcss = (b->state & 0xC00u) != 0;
+      const bool col_sim = p1.collided_player || p1.collided_ball;
+      if (col_rcss && (b->state & 0x800u)) ++r.player_collisions;
+      if (col_rcss != col_sim) ++r.collision_flips;
+      const PreCollision sim_pre = undo_collision(p0.pos, p1.pos, p1.vel, type.player_decay, col_sim);
+      pre_rcss[i] = undo_collision(p0.pos, b->pos, b->vel, type.player_decay, col_rcss);
       const double speed0 = std::sqrt(p0.vel.norm2());
-      if (body == Body::kDash) ++r.dashes;
-      if (body == Body::kTurn) {
+      if (body[i] == Body::kDash) ++r.dashes;
+      if (body[i] == Body::kTurn) {
         ++r.turns;
         if (speed0 > 0.05) ++r.turns_moving;
       }
-      const double vprime = std::sqrt(p1.vel.norm2()) / (type.player_decay * (p1.collided_player || p1.collided_ball ? 0.1 : 1.0));
+      const double vprime = std::sqrt(sim_pre.vel.norm2()) / type.player_decay;
       const double noise = sp.player_rand * vprime;
-      const std::string situation = std::string("player ") + body_name(body);
-      add(r, t, who, "pos", situation, col, axis_max(p1.pos - b->pos), noise * (1.0 + kRelMargin) + kPosQuant);
-      add(r, t, who, "vel", situation, col, axis_max(p1.vel - b->vel),
-          type.player_decay * noise * (1.0 + kRelMargin) + kPosQuant);
+      const bool col = col_rcss || col_sim;
+      const std::string situation = std::string("player ") + body_name(body[i]);
+      add(r, t, who, "pos", situation, col, axis_max(sim_pre.pos - pre_rcss[i].pos),
+          noise * (1.0 + kRelMargin) + kPosQuant + (col ? bq / type.player_decay : 0.0));
+      add(r, t, who, "vel", situation, col, axis_max(sim_pre.vel - pre_rcss[i].vel),
+          type.player_decay * noise * (1.0 + kRelMargin) + kPosQuant + (col ? bq : 0.0));
+      if (!col && noise > 0.01)
+        r.noise_ratio_player.push_back(std::sqrt((sim_pre.pos - pre_rcss[i].pos).norm2()) / noise);
       // Body: a turn's noise is player_rand x the moment actually turned; d(moment/(1+I v))/dv x the rounding of v.
       double turn_bound = kDegQuant;
       std::string body_situation = "body no turn";
-      if (body == Body::kTurn) {
+      if (body[i] == Body::kTurn) {
         double moment = 0.0;
         if (auto it = sent.find(static_cast<PlayerId>(i)); it != sent.end())
           for (const auto& c : it->second)
@@ -300,6 +345,88 @@ class PhysicsReplay {
       }
       add(r, t, who, "body", body_situation, false, rp::angle_diff_deg(p1.body_deg, b->body_deg), turn_bound);
       add(r, t, who, "neck", "neck", false, std::fabs(p1.neck_deg - b->neck_deg), kDegQuant);
+    }
+
+    // 2. The collisions: minisim's resolution applied to rcssserver's own pre-collision positions (noise included)
+    //    must give rcssserver's positions and collision marks (hence velocities). Those positions are known only to
+    //    the log's rounding (an undone collision divides the velocity's 5e-5 by 0.1 x decay: 1.25 mm for a player),
+    //    which decides contacts at the edge and is magnified where two objects overlap deeply; so the resolution is
+    //    also run from pre-collision positions moved within that rounding, and the best run is kept.
+    if (!any_col) return;
+    ++r.collision_steps;
+    const double q_pos = 5.0e-5;  // the show's rounding of positions
+    auto q_of = [&](bool collided, double decay) { return q_pos + (collided ? q_pos / (0.1 * decay) : 0.0); };
+    WorldState pre = before;
+    pre.play_mode = PlayMode::kPlayOn;
+    pre.ball.pos = ball_rcss.pos;
+    pre.ball.vel = ball_rcss.vel;
+    for (std::size_t i = 0; i < n; ++i) {
+      pre.players[i].pos = pre_rcss[i].pos;
+      pre.players[i].vel = pre_rcss[i].vel;
+    }
+    std::vector<double> q(n + 1);
+    q[n] = q_of(ball_col_rcss, sp.ball_decay);
+    for (std::size_t i = 0; i < n; ++i) {
+      const rp::GameLogPlayer* b = next.player(pre.players[i].side, pre.players[i].unum);
+      q[i] = q_of(b && (b->state & 0xC00u), noisy_.types[static_cast<std::size_t>(pre.players[i].type)].player_decay);
+    }
+    struct Run {
+      WorldState w;
+      double score = 0.0;  ///< worst residual / bound, +10 per collision mark minisim does not reproduce
+    };
+    auto bound_of = [&](std::size_t i) { return 2.0 * q[i] + kPosQuant; };
+    auto resolve = [&](const WorldState& start) {
+      Run run{start, 0.0};
+      std::mt19937_64 rng(1);
+      physics::collisions(run.w, quiet_, rng);
+      run.score = axis_max(run.w.ball.pos - next.ball_pos) / bound_of(n);
+      for (std::size_t i = 0; i < n; ++i) {
+        const PlayerState& p = run.w.players[i];
+        const rp::GameLogPlayer* b = next.player(p.side, p.unum);
+        if (!b) continue;
+        run.score = std::max(run.score, axis_max(p.pos - b->pos) / bound_of(i));
+        if (p.collided_ball != ((b->state & 0x400u) != 0) || p.collided_player != ((b->state & 0x800u) != 0))
+          run.score += 10.0;
+      }
+      return run;
+    };
+    Run best = resolve(pre);
+    std::mt19937_64 jitter(static_cast<std::uint64_t>(t));
+    auto shake = [&](double qi) { return std::uniform_real_distribution<double>(-qi, qi)(jitter); };
+    for (int k = 0; k < 64 && best.score > 1.0; ++k) {
+      WorldState start = pre;
+      start.ball.pos += Vec2{shake(q[n]), shake(q[n])};
+      for (std::size_t i = 0; i < n; ++i) start.players[i].pos += Vec2{shake(q[i]), shake(q[i])};
+      Run run = resolve(start);
+      if (run.score < best.score) {
+        best = std::move(run);
+        if (best.score <= 1.0) ++r.collisions_decided_by_rounding;
+      }
+    }
+    const WorldState& w = best.w;
+    int ball_hits = 0, players_hit = 0;  // rcssserver's marks
+    for (std::size_t i = 0; i < n; ++i) {
+      const rp::GameLogPlayer* b = next.player(w.players[i].side, w.players[i].unum);
+      if (b && (b->state & 0x400u)) ++ball_hits;
+      if (b && (b->state & 0xC00u)) ++players_hit;
+    }
+    const int objects = (ball_hits > 0 ? 1 : 0) + players_hit;
+    const std::string kind = objects < 2      ? "collision minisim only"
+                             : objects >= 3   ? "collision multi"
+                             : ball_hits > 0  ? "collision ball-player"
+                                              : "collision player-player";
+    if (objects >= 3) ++r.multi_collision_steps;
+    add(r, t, "b", "pos", kind, true, axis_max(w.ball.pos - next.ball_pos), bound_of(n));
+    add(r, t, "b", "vel", kind, true, axis_max(w.ball.vel - next.ball_vel), 2.0 * kPosQuant);
+    for (std::size_t i = 0; i < n; ++i) {
+      const PlayerState& p = w.players[i];
+      const rp::GameLogPlayer* b = next.player(p.side, p.unum);
+      if (!b) continue;
+      const std::string who = std::string(p.side == Side::kLeft ? "l " : "r ") + std::to_string(p.unum);
+      if (p.collided_ball != ((b->state & 0x400u) != 0) || p.collided_player != ((b->state & 0x800u) != 0))
+        r.collision_mark_mismatches.push_back(std::to_string(t) + " " + who);
+      add(r, t, who, "pos", kind, true, axis_max(p.pos - b->pos), bound_of(i));
+      add(r, t, who, "vel", kind, true, axis_max(p.vel - b->vel), 2.0 * kPosQuant);
     }
   }
   static void add(Replay& r, int t, const std::string& who, const std::string& q, const std::string& situation,
@@ -331,10 +458,28 @@ void print_summary(const Replay& r) {
               "%d ball and %d player collisions\n",
               r.steps, r.skipped_resets, r.kicks, r.double_kicks, r.dashes, r.turns, r.turns_moving, r.ball_collisions,
               r.player_collisions);
+  std::printf("%d steps with collisions (%d of 3+ objects; %d reproduced only within the log's rounding), %d players "
+              "collided on one server only (noise), %zu collision marks differ\n",
+              r.collision_steps, r.multi_collision_steps, r.collisions_decided_by_rounding, r.collision_flips,
+              r.collision_mark_mismatches.size());
+  auto stats = [](const char* what, const std::vector<double>& v) {
+    if (v.empty()) return;
+    double sum = 0.0, worst = 0.0;
+    for (double x : v) {
+      sum += x;
+      worst = std::max(worst, x);
+    }
+    std::printf("noise |residual| / (rand |v'|), %s: n %zu, mean %.3f, max %.3f (polar noise: mean 0.5, max 1)\n", what,
+                v.size(), sum / static_cast<double>(v.size()), worst);
+  };
+  stats("ball", r.noise_ratio_ball);
+  stats("players", r.noise_ratio_player);
   std::printf("%-5s %-22s %-4s %7s %5s %8s\n", "qty", "situation", "col", "n", "out", "max/bnd");
   for (const auto& [k, v] : rows)
     std::printf("%-5s %-22s %-4s %7d %5d %8.3f\n", std::get<0>(k).c_str(), std::get<1>(k).c_str(),
                 std::get<2>(k) ? "yes" : "no", std::get<0>(v), std::get<1>(v), std::get<2>(v));
+  if (verbose())
+    for (const auto& m : r.collision_mark_mismatches) std::printf("  collision marks differ: %s\n", m.c_str());
   if (verbose())
     for (const Residual& x : r.residuals)
       if (!x.within())
@@ -350,7 +495,28 @@ TEST(PhysicsReplayTest, TheRecordingCoversKicksDashesTurnsAndCollisions) {
   EXPECT_GE(r.dashes, 500);
   EXPECT_GE(r.turns, 100);
   EXPECT_GE(r.turns_moving, 20);
-  EXPECT_GE(r.ball_collisions + r.player_collisions, 1);
+  EXPECT_GE(r.double_kicks, 5);
+  EXPECT_GE(r.ball_collisions, 5);
+  EXPECT_GE(r.player_collisions, 50);
+  EXPECT_GE(r.multi_collision_steps, 10);
+}
+
+// rcssserver's MPObject::noise is a vector of length U(0, rand |v'|) in a uniform direction: |residual| / (rand |v'|)
+// is uniform on [0, 1] (mean 0.5). minisim draws it the same way; the per-axis square it drew before gives mean 0.77
+// and up to 1.41.
+TEST(PhysicsReplayTest, RcssserversMoveNoiseIsAVectorOfUniformLength) {
+  const Replay& r = replay();
+  ASSERT_GE(r.noise_ratio_player.size(), 1000u);
+  ASSERT_GE(r.noise_ratio_ball.size(), 100u);
+  for (const auto* v : {&r.noise_ratio_player, &r.noise_ratio_ball}) {
+    double sum = 0.0, worst = 0.0;
+    for (double x : *v) {
+      sum += x;
+      worst = std::max(worst, x);
+    }
+    EXPECT_NEAR(sum / static_cast<double>(v->size()), 0.5, v->size() > 1000 ? 0.03 : 0.06);
+    EXPECT_LE(worst, 1.03);
+  }
 }
 
 TEST(PhysicsReplayTest, MinisimExecutesTheBodyCommandsRcssserverExecuted) {

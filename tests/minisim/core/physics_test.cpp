@@ -1,5 +1,7 @@
 // Physics numbers checked against rcssserver 15's formulas: ball decay, dash, speed/accel caps, kick power, turn.
+#include <algorithm>
 #include <cmath>
+#include <random>
 
 #include <gtest/gtest.h>
 
@@ -46,10 +48,32 @@ TEST_F(PhysicsTest, BallNoiseIsBoundedByBallRandTimesSpeed) {
   play_on(sim);
   ASSERT_TRUE(sim.apply_trainer(trainer_cmd::MoveBall{{0.0, 0.0}, Vec2{2.0, 0.0}}));
   sim.step({});
-  // vel += U(-0.05*2, 0.05*2) per axis, then pos += vel.
+  // vel += a vector of length U(0, 0.05*2), then pos += vel.
   EXPECT_NEAR(sim.state().ball.pos.x, 2.0, 0.1 + 1e-12);
   EXPECT_NEAR(sim.state().ball.pos.y, 0.0, 0.1 + 1e-12);
   EXPECT_NE(sim.state().ball.pos.y, 0.0);
+}
+
+// rcssserver 15's MPObject::noise is polar: length U(0, rand |v|), direction U(-pi, pi). So |noise| never exceeds
+// rand |v| and averages half of it; the per-axis U(-r, r) square (commented out in rcssserver) reaches sqrt(2) r and
+// averages 0.77 r. The per-step replay of rcssserver (physics_replay_test) measures 0.50 and at most 1.00.
+TEST_F(PhysicsTest, MoveNoiseIsAVectorOfUniformLengthUpToRandTimesSpeed) {
+  std::mt19937_64 rng(5);
+  double sum = 0.0, worst = 0.0;
+  int diagonal = 0;
+  constexpr int kN = 20000;
+  for (int i = 0; i < kN; ++i) {
+    Vec2 pos, vel{2.0, 0.0}, accel;
+    physics::move_object(pos, vel, accel, 2.7, 3.0, 0.05, 0.94, rng);
+    const Vec2 noise = pos - Vec2{2.0, 0.0};
+    const double r = noise.norm() / 0.1;
+    sum += r;
+    worst = std::max(worst, r);
+    if (std::fabs(noise.x) > 0.08 && std::fabs(noise.y) > 0.08) ++diagonal;
+  }
+  EXPECT_LE(worst, 1.0 + 1e-9);
+  EXPECT_NEAR(sum / kN, 0.5, 0.01);
+  EXPECT_EQ(diagonal, 0);  // a square would put 4 % of the draws there
 }
 
 TEST_F(PhysicsTest, DashAcceleratesByPowerTimesDashPowerRateAndCostsStamina) {
@@ -256,6 +280,32 @@ TEST_F(PhysicsTest, StaminaEffortRecoveryAndCapacity) {
   p.effort = 0.9;
   physics::update_stamina(p, t, sp);
   EXPECT_NEAR(p.effort, 0.91, 1e-12);
+}
+
+// Stadium::collisions finds every overlapping pair at the pass's starting positions and moves each object to the mean
+// of the positions its pairs send it to. A player squeezed between two others therefore stays in the middle; resolving
+// the pairs one after the other (A-B, then B-C from B's new position) would push it off-centre. The replay of
+// rcssserver found keeper-taker-taker scrums 10-35x outside the noise before minisim averaged.
+TEST_F(PhysicsTest, APlayerBetweenTwoOthersIsMovedToTheMeanOfItsPairsPositions) {
+  const MatchParams mp = make_params(true);
+  Simulation sim(mp, 3);
+  const PlayerId a = sim.add_player(Side::kLeft, "A");
+  const PlayerId b = sim.add_player(Side::kLeft, "A");
+  const PlayerId c = sim.add_player(Side::kRight, "B");
+  play_on(sim);
+  WorldState w = sim.state();
+  w.players[a].pos = {0.0, 0.0};
+  w.players[b].pos = {0.5, 0.0};
+  w.players[c].pos = {1.0, 0.0};
+  w.ball.pos = {20.0, 20.0};
+  std::mt19937_64 rng(1);
+  // Pass 1: A-B sends A to -0.05 and B to 0.55, B-C sends B to 0.45 and C to 1.05; B goes to the mean, 0.5. Each
+  // further pass halves the overlap left (0.6 - d); after rcssserver's 10 passes 0.1 mm remains.
+  physics::collisions(w, mp, rng);
+  EXPECT_NEAR(w.players[b].pos.x, 0.5, 1e-9);
+  EXPECT_NEAR(w.players[a].pos.x + w.players[c].pos.x, 1.0, 1e-9);
+  EXPECT_NEAR(w.players[b].pos.x - w.players[a].pos.x, 0.6 - 0.1 / 1024.0, 1e-6);
+  EXPECT_TRUE(w.players[a].collided_player && w.players[b].collided_player && w.players[c].collided_player);
 }
 
 TEST_F(PhysicsTest, OverlappingPlayersAreSeparatedAndBounceBack) {

@@ -90,6 +90,22 @@ TEST(Server, HandshakeOrderAsTheTranscript) {
   EXPECT_EQ(server.player_count(), 4);
 }
 
+TEST(Server, BeforeTheClockStartsCyclesComeAtRcssserversPace) {
+  const MatchParams params = make_params(true);
+  RecordingOutbox out;
+  ServerOptions options;
+  Server server(params, 1, options, out, nullptr);
+  server.receive(ClientKind::kPlayer, 1, with_nul("(init Keepers (version 15))"), 0);
+  server.poll(0);  // the first think
+  server.receive(ClientKind::kPlayer, 1, with_nul("(done)"), 1);
+  const auto cycles = server.stats().cycles;
+  // rcssserver sleeps 50 ms in each think while the game time is 0: the next cycle is not due before then.
+  EXPECT_EQ(server.poll(1), options.prekickoff_think_ms);
+  EXPECT_EQ(server.stats().cycles, cycles);
+  server.poll(options.prekickoff_think_ms);
+  EXPECT_EQ(server.stats().cycles, cycles + 1);
+}
+
 TEST(Server, RefusesATrainerOutsideCoachModeAsRcssserver) {
   rp::ServerParams sp;
   sp.synch_mode = true;
