@@ -71,6 +71,7 @@ int main(int argc, char** argv) {
     options.max_episodes = config.max_episodes;
     options.synch_timeout_ms = config.synch_timeout_ms;
     options.absent_after_missed = config.absent_after;
+    options.prekickoff_think_ms = 50;  // rcssserver's doSendThink sleeps 50 ms while the game time is 0
     server::Server srv(params, seed, options, front, make_logger("minisim.server"));
     if (params.server.keepaway && params.server.keepaway_logging) {
       const std::string path = keepaway_log_path(params.server, date_prefix(params.server.log_date_format, start_time));

@@ -247,16 +247,21 @@ ProcessEvaluator::Attempt ProcessEvaluator::run_attempt_(const EvalRequest& requ
         count_connections = false;
       }
     }
-  } else if (!wait_until([&] { return udp_port_in_use(ports[0]); }, options_.connect_timeout_s)) {
+  } else {
     // Players started before the server listens would find nobody (whichever way connections are then awaited).
-    if (auto e = server.poll()) return fail("the server exited at start-up (" + e->describe() + ")");
-    log_->warn("match {}: the server did not bind port {} within {} s; launching players anyway", request.label,
-               ports[0], options_.connect_timeout_s);
-    count_connections = false;
-  } else if (count_connections) {
-    wait_until([&] { return udp_port_in_use(ports[1]) && udp_port_in_use(ports[2]); }, 0.2);
-    baseline = count_sockets(server.pid());
-    if (baseline < 0) count_connections = false;
+    const bool bound = wait_until([&] { return udp_port_in_use(ports[0]) || server.poll().has_value(); },
+                                  options_.connect_timeout_s);
+    const auto ended = server.poll();
+    if (ended && count_connections) return fail("the server exited at start-up (" + ended->describe() + ")");
+    if (!bound) {
+      log_->warn("match {}: the server did not bind port {} within {} s; launching players anyway", request.label,
+                 ports[0], options_.connect_timeout_s);
+      count_connections = false;
+    } else if (count_connections) {
+      wait_until([&] { return udp_port_in_use(ports[1]) && udp_port_in_use(ports[2]); }, 0.2);
+      baseline = count_sockets(server.pid());
+      if (baseline < 0) count_connections = false;
+    }
   }
 
   const int total = options_.keepers + options_.takers;

@@ -402,9 +402,13 @@ std::int64_t Server::poll(std::int64_t now_ms) {
   // Until the clock starts rcssserver sleeps 50 ms in every think (doSendThink): the players that join a waiting
   // server meet that pace, which sets how their see timers fall against each other.
   if (sim_->state().time <= 0 && now_ms < next_think_ms_) return next_think_ms_;
-  // Nobody to wait for: free-run, except before kick-off with nobody connected: then the loop waits, so that the
-  // first client always meets the same point of the loop and a held kick-off repeats exactly.
-  if (sessions_.empty() && sim_->state().play_mode == PlayMode::kBeforeKickOff) return now_ms + options_.idle_cycle_ms;
+  // Nobody to wait for: free-run, except before kick-off with nobody connected who thinks (no player, no coach with
+  // its eye on): then the loop waits, so that the first such client always meets the same point of the loop and a
+  // held kick-off repeats exactly.
+  const bool anyone_thinks = std::any_of(sessions_.begin(), sessions_.end(), [](const auto& kv) {
+    return kv.second.kind == ClientKind::kPlayer || kv.second.eye;
+  });
+  if (!anyone_thinks && sim_->state().play_mode == PlayMode::kBeforeKickOff) return now_ms + options_.idle_cycle_ms;
   run_synch_until_think(now_ms);
   if (sim_->state().time <= 0) next_think_ms_ = now_ms + options_.prekickoff_think_ms;
   return sim_->state().time <= 0 && !think_outstanding_ ? next_think_ms_ : now_ms;

@@ -43,7 +43,9 @@ struct ServerOptions {
   std::int64_t synch_timeout_ms = 1250; ///< synchronous mode: a cycle goes on without a client after this (ms)
   int absent_after_missed = 20;         ///< consecutive missed cycles after which a silent client is not waited for
   std::int64_t idle_cycle_ms = 100;     ///< synchronous mode with nobody connected before kick-off: cycle period (ms)
-  std::int64_t prekickoff_think_ms = 50;  ///< synchronous mode, game time 0: least ms between thinks (rcssserver's sleep)
+  /// Synchronous mode, game time 0: least ms between thinks. rcssserver sleeps 50 ms there, which the minisim program
+  /// (wall clock) copies; drivers in virtual time (in-process matches, tests) leave it at 0.
+  std::int64_t prekickoff_think_ms = 0;
   std::optional<std::uint64_t> episode_reseed;  ///< paired episodes (Simulation::set_episode_reseed); none: off
 };
 

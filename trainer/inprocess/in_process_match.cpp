@@ -1,6 +1,8 @@
 // InProcessMatch: per-client reply queues, connection in player order, and the poll / deliver lockstep loop.
 #include "trainer/inprocess/in_process_match.hpp"
 
+#include <algorithm>
+
 #include <spdlog/sinks/null_sink.h>
 
 #include <fstream>
@@ -126,9 +128,13 @@ void InProcessMatch::connect_all() {
     if (!agents_[i]->initialised()) throw std::runtime_error("in-process match: player " + std::to_string(i + 1) + " was refused");
     for (int c = 0; c < options_.join_cycles; ++c) {
       if (held) trainer("(done)");
-      server_->poll(now_ms_);
-      pump();
-      ++now_ms_;
+      // Before the clock starts the server paces its cycles (rcssserver's 50 ms per think): wait as it asks.
+      const auto before = server_->stats().cycles;
+      for (int tries = 0; tries < 3 && server_->stats().cycles == before; ++tries) {
+        const std::int64_t next = server_->poll(now_ms_);
+        pump();
+        now_ms_ = std::max(next, now_ms_ + 1);
+      }
     }
   }
   if (held) {

@@ -94,6 +94,7 @@ TEST(Server, BeforeTheClockStartsCyclesComeAtRcssserversPace) {
   const MatchParams params = make_params(true);
   RecordingOutbox out;
   ServerOptions options;
+  options.prekickoff_think_ms = 50;  // as the minisim program sets it
   Server server(params, 1, options, out, nullptr);
   server.receive(ClientKind::kPlayer, 1, with_nul("(init Keepers (version 15))"), 0);
   server.poll(0);  // the first think
@@ -333,7 +334,7 @@ TEST(Server, MaxEpisodesFinishesAndSameSeedGivesTheSameLog) {
   EXPECT_EQ(a.log.str(), b.log.str());
   EXPECT_EQ(a.server.simulation().state_hash(), b.server.simulation().state_hash());
   EXPECT_EQ(a.out.sent, b.out.sent);
-  EXPECT_NE(a.log.str().find("\tt\n"), std::string::npos);
+  EXPECT_NE(a.log.str().find("\tt\n"), std::string::npos) << a.log.str();
   EXPECT_NE(a.log.str().find("\to\n"), std::string::npos);
   Match c(12, 3);
   c.run(5000);

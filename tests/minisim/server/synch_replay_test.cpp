@@ -166,8 +166,8 @@ struct SimRun {
 
 /// Five fake v15 clients join minisim, 3 keepers after `keepers_after` thinks and 2 takers after `takers_after` (as
 /// rcssserver takes new players while it waits for (done)); each answers every think with a say and (done). A trainer
-/// (eye off: no think, never waited for) is there from the start, so that the loop runs before the players come, as
-/// rcssserver's does (minisim holds its loop while nobody at all is connected); at think `ball_out_at` it moves the
+/// (eye on, answering every think) is there from the start, so that the loop runs before the players come, as
+/// rcssserver's does (minisim holds its loop while nobody who thinks is connected); at think `ball_out_at` it moves the
 /// ball out of the region, which ends an episode in the next step. Virtual time: 100 ms per cycle.
 SimRun run_minisim(int synch_offset, int keepers_after, int takers_after, int cycles, int ball_out_at) {
   const MatchParams params = classic_params(synch_offset);
@@ -177,6 +177,7 @@ SimRun run_minisim(int synch_offset, int keepers_after, int takers_after, int cy
   std::vector<ClientId> joined;
   std::int64_t now = 0;
   server.receive(ClientKind::kTrainer, 99, "(init (version 15))" + nul, now);
+  server.receive(ClientKind::kTrainer, 99, "(eye on)" + nul, now);
   for (int think = 0; think <= cycles + takers_after; ++think) {
     auto join = [&](const std::string& team, ClientId first, ClientId count) {
       for (ClientId id = first; id < first + count; ++id) {
@@ -188,6 +189,7 @@ SimRun run_minisim(int synch_offset, int keepers_after, int takers_after, int cy
     if (think == takers_after) join("takers", 4, 2);
     if (think == ball_out_at) server.receive(ClientKind::kTrainer, 99, "(move (ball) 15 0)" + nul, now);
     for (ClientId id : joined) server.receive(ClientKind::kPlayer, id, "(say \"p" + std::to_string(id) + "\")(done)" + nul, now);
+    server.receive(ClientKind::kTrainer, 99, "(done)" + nul, now);
     server.poll(now);
     now += 100;
   }
