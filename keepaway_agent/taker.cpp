@@ -16,7 +16,6 @@ namespace {
 constexpr double kTakerHoldDist_m = 0.3 + 0.085 + 0.3 * 0.7;
 
 constexpr double kMarkDist_m = 4.0;
-constexpr double kChargeHolderFrom_m = 2.5;  // farther than this from a held ball, run at its holder
 constexpr double kResetInward_m = 1.5;       // mean inward shift of a taker's start position after a reset
 constexpr double kHeldReach = 1.5;           // a keeper this many kickable distances from the ball still controls it
 
@@ -99,10 +98,11 @@ CycleCommands Taker::act(const WorldModel& wm) const {
     c.body = skills::turn_to_point(wm, ball.pos, 5.0);
     return c;
   }
-  // A keeper controls the ball: its velocity is his last hold kick, so chase where it is, and from afar the keeper
-  // himself (the ball moves around him from cycle to cycle).
+  // A keeper controls the ball: run at him. The ball moves around him from cycle to cycle (his hold kicks), so a
+  // believed ball, predicted from the last sighting in a cycle without a see, is often a metre off and a taker that
+  // chases it turns back and forth; the keeper moves little and the ball stays within his reach.
   if (keeper_dist <= kHeldReach * wm.kickable_distance() && keeper_dist < my_dist) {
-    c.body = skills::charge_at(wm, my_dist > kChargeHolderFrom_m ? holder : ball.pos);
+    c.body = skills::charge_at(wm, holder);
     return c;
   }
   c.body = skills::intercept_close(wm);

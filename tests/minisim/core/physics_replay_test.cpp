@@ -179,7 +179,8 @@ class PhysicsReplay {
       std::string rest;
       std::getline(ls, rest);
       const auto b = rest.find('(');
-      commands_.emplace(t, Sent{side == "r" ? Side::kRight : Side::kLeft, unum, b == std::string::npos ? "" : rest.substr(b)});
+      const Side s = side == "r" ? Side::kRight : Side::kLeft;
+      commands_.emplace(t, Sent{s, unum, b == std::string::npos ? "" : rest.substr(b)});
     }
   }
   void read_episode_ends() {
@@ -199,7 +200,8 @@ class PhysicsReplay {
     return mode == "play_on";
   }
   static Body executed(const rp::GameLogPlayer& a, const rp::GameLogPlayer& b) {
-    auto d = [&](std::size_t i) { return (i < b.counts.size() ? b.counts[i] : 0) - (i < a.counts.size() ? a.counts[i] : 0); };
+    auto count = [](const rp::GameLogPlayer& p, std::size_t i) { return i < p.counts.size() ? p.counts[i] : 0; };
+    auto d = [&](std::size_t i) { return count(b, i) - count(a, i); };
     if (d(0) > 0) return Body::kKick;
     if (d(1) > 0) return Body::kDash;
     if (d(2) > 0) return Body::kTurn;
@@ -454,8 +456,8 @@ void print_summary(const Replay& r) {
     if (!x.within()) ++out;
     worst = std::max(worst, x.bound > 0 ? x.value / x.bound : 0.0);
   }
-  std::printf("physics replay: %d steps, %d resets skipped, %d kicks (%d cycles with 2+), %d dashes, %d turns (%d moving), "
-              "%d ball and %d player collisions\n",
+  std::printf("physics replay: %d steps, %d resets skipped, %d kicks (%d cycles with 2+), %d dashes, "
+              "%d turns (%d moving), %d ball and %d player collisions\n",
               r.steps, r.skipped_resets, r.kicks, r.double_kicks, r.dashes, r.turns, r.turns_moving, r.ball_collisions,
               r.player_collisions);
   std::printf("%d steps with collisions (%d of 3+ objects; %d reproduced only within the log's rounding), %d players "

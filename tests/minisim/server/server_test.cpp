@@ -278,7 +278,7 @@ struct Match {
   void run(int cycles) {
     for (int i = 0; i < cycles && !server.finished(); ++i) {
       server.receive(ClientKind::kPlayer, 1, with_nul("(turn 20)(say \"k1\")(done)"), 0);
-      server.receive(ClientKind::kPlayer, 2, with_nul("(dash 100)(done)"), 0);
+      server.receive(ClientKind::kPlayer, 2, with_nul("(turn 5)(done)"), 0);  // stays where the trainer puts it
       server.receive(ClientKind::kTrainer, 3,
                      with_nul(i % 7 == 6 ? "(move (ball) 15 0)(done)" : "(move (player Takers 1) -6 -6.5)(done)"), 0);
       server.poll(0);
