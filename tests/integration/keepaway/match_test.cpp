@@ -1,8 +1,10 @@
 // Integration: minisim (synchronous keepaway) with 3 keeper and 2 taker processes for 20 episodes; checks the .kwy log.
+// With RCSSSERVER set, the same players on that real rcssserver keep the ball as the classic hand-coded keepers do.
 #include <gtest/gtest.h>
 
 #include <algorithm>
 #include <chrono>
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <memory>
@@ -78,6 +80,69 @@ TEST(KeepawayMatch, ThreeKeepersTwoTakersPlayTwentyEpisodesOnMinisim) {
   EXPECT_GE(episodes, 20);
   // Hand-coded keepers should keep the ball clearly longer than the ~30 cycles of always-hold.
   EXPECT_GT(cycles / std::max(episodes, 1), 35);
+  fs::remove_all(dir);
+}
+
+/// Episode durations (cycles) of a .kwy log; empty when there is none yet.
+std::vector<int> kwy_durations(const fs::path& file) {
+  std::vector<int> out;
+  std::ifstream kwy(file);
+  std::string line;
+  while (std::getline(kwy, line)) {
+    if (line.empty() || line[0] == '#') continue;
+    std::istringstream fields(line);
+    int n = 0, start = 0, end = 0, duration = 0;
+    if (fields >> n >> start >> end >> duration) out.push_back(duration);
+  }
+  return out;
+}
+
+// Needs a real server: RCSSSERVER=/path/to/rcssserver (CI has none, so there it says it was skipped). Before the
+// fixes of the real-server issue our hand-coded keepers kept the ball 3.8 s there; the classic players keep it
+// 14.8-16.7 s. 40 episodes (std about 11 s) put the mean far above 8 s unless something is broken.
+TEST(KeepawayMatch, HandCodedKeepersKeepTheBallOnARealRcssserver) {
+  const char* rcss = std::getenv("RCSSSERVER");
+  if (rcss == nullptr || *rcss == '\0') GTEST_SKIP() << "RCSSSERVER is not set: no real rcssserver to play on";
+  const std::string bin = KA_BIN_DIR;
+  const fs::path dir = fs::temp_directory_path() / ("ka_keepaway_rcss_" + std::to_string(::getpid()));
+  fs::create_directories(dir);
+  const int port = ka::test::free_port_triple();
+  const std::string p = std::to_string(port);
+  std::vector<std::string> server_args = {
+      "/usr/bin/env", "HOME=" + dir.string(), "RCSS_CONF_DIR=" + dir.string(), rcss, "server::synch_mode=true",
+      "server::keepaway=true", "server::keepaway_start=1", "server::keepaway_logging=true",
+      "server::keepaway_log_dir=" + dir.string(), "server::keepaway_log_fixed=true", "server::keepaway_log_fixed_name=kwy",
+      "server::half_time=-1", "server::use_offside=false", "server::forbid_kick_off_offside=false",
+      "server::drop_ball_time=0", "server::stamina_inc_max=3500", "server::synch_offset=80", "server::visible_angle=360",
+      "server::game_logging=false", "server::text_logging=false", "server::port=" + p,
+      "server::coach_port=" + std::to_string(port + 1), "server::olcoach_port=" + std::to_string(port + 2)};
+  auto server = std::make_unique<ChildProcess>(server_args, dir / "rcssserver.log", dir);
+  std::this_thread::sleep_for(std::chrono::milliseconds(500));
+  std::vector<std::unique_ptr<ChildProcess>> players;
+  for (int i = 1; i <= 5; ++i) {
+    const bool keeper = i <= 3;
+    players.push_back(std::make_unique<ChildProcess>(
+        std::vector<std::string>{bin + "/keepaway_player", "--role", keeper ? "keeper" : "taker", "--port", p, "--team",
+                                 keeper ? "keepers" : "takers", "--policy", "hand", "--seed", std::to_string(200 + i),
+                                 "--server-timeout-ms", "3000", "--log-level", "warn"},
+        dir / ("player" + std::to_string(i) + ".log")));
+    if (i == 3) std::this_thread::sleep_for(std::chrono::milliseconds(300));  // keepers first: the left side
+  }
+  constexpr int kEpisodes = 40;
+  std::vector<int> durations;
+  for (int waited_s = 0; waited_s < 120; ++waited_s) {
+    durations = kwy_durations(dir / "kwy.kwy");
+    if (static_cast<int>(durations.size()) >= kEpisodes) break;
+    ASSERT_FALSE(server->wait_for(std::chrono::milliseconds(1000)).has_value())
+        << "rcssserver ended early; its log:\n" << slurp(dir / "rcssserver.log");
+  }
+  server->stop();
+  ASSERT_GE(static_cast<int>(durations.size()), kEpisodes) << "rcssserver played too few episodes in 120 s";
+  durations.resize(kEpisodes);
+  double mean_s = 0.0;
+  for (int d : durations) mean_s += d / 10.0 / kEpisodes;
+  EXPECT_GT(mean_s, 8.0) << "hand-coded keepers on " << rcss;
+  for (auto& pl : players) pl->stop();
   fs::remove_all(dir);
 }
 
