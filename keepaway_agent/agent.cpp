@@ -26,17 +26,7 @@ std::string KeepawayAgent::init_command() const {
 }
 
 void KeepawayAgent::fuse_hear(const proto::Hear& hear) {
-  if (hear.sender != proto::HearSender::kTeammate) return;
-  const auto info = decode_say(hear.message);
-  if (!info) return;
-  rcss::client::TeammateReport r;
-  r.unum = hear.unum;
-  r.ball_pos = info->ball_pos;
-  r.ball_vel = info->ball_vel;
-  r.ball_age = info->ball_age;
-  r.speaker_kicked = info->kicked;
-  r.speaker_pos = info->self_pos;
-  if (wm_.on_teammate_report(r)) ++stats_.heard_fused;
+  if (const auto report = teammate_report(hear); report && wm_.on_teammate_report(*report)) ++stats_.heard_fused;
 }
 
 void KeepawayAgent::track_episode() {

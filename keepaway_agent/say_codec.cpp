@@ -72,4 +72,18 @@ std::optional<SayInfo> decode_say(std::string_view text) {
   return info;
 }
 
+std::optional<rcss::client::TeammateReport> teammate_report(const rcss::protocol::Hear& hear) {
+  if (hear.sender != rcss::protocol::HearSender::kTeammate) return std::nullopt;
+  const auto info = decode_say(hear.message);
+  if (!info) return std::nullopt;
+  rcss::client::TeammateReport r;
+  r.unum = hear.unum;
+  r.ball_pos = info->ball_pos;
+  r.ball_vel = info->ball_vel;
+  r.ball_age = info->ball_age;
+  r.speaker_kicked = info->kicked;
+  r.speaker_pos = info->self_pos;
+  return r;
+}
+
 }  // namespace keepaway

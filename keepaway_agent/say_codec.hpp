@@ -7,6 +7,8 @@
 #include <string_view>
 
 #include "rcss_client/protocol/geometry.hpp"
+#include "rcss_client/protocol/messages.hpp"
+#include "rcss_client/world/world_model.hpp"
 
 namespace keepaway {
 
@@ -29,5 +31,7 @@ inline constexpr int kMaxSayBallAge = 30;
 std::string encode_say(const SayInfo& info);
 /// Decodes a message of encode_say; nullopt for anything else (wrong length or alphabet).
 std::optional<SayInfo> decode_say(std::string_view text);
+/// A teammate's (hear ...) of this codec as the world model takes it; nullopt for anything else.
+std::optional<rcss::client::TeammateReport> teammate_report(const rcss::protocol::Hear& hear);
 
 }  // namespace keepaway

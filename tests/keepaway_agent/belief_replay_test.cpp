@@ -13,6 +13,7 @@
 #include "keepaway_agent/say_codec.hpp"
 #include "rcss_client/protocol/decoder.hpp"
 #include "rcss_client/protocol/sexpr.hpp"
+#include "tests/rcss_client/world/transcript_replay.hpp"
 
 namespace keepaway {
 namespace {
@@ -22,26 +23,7 @@ using rcss::client::WorldModel;
 
 const std::string kDir = std::string(KA_TEST_DATA_DIR) + "/rcssserver15/our_agents/";
 
-/// Tells the model what the player sent in a cycle: "(dash 100)(turn_neck 3)(say \"...\")".
-void apply_sent(WorldModel& wm, std::string_view commands) {
-  proto::SParser parser;
-  proto::SDocument doc;
-  if (parser.parse(commands, doc)) return;
-  for (const proto::SNode* n = doc.first(); n; n = doc.next(*n)) {
-    if (!n->is_list()) continue;
-    const auto head = doc.head(*n);
-    std::vector<double> args;
-    const proto::SNode* c = doc.first_child(*n);
-    for (c = c ? doc.next(*c) : nullptr; c; c = doc.next(*c))
-      if (auto v = proto::to_double(*c)) args.push_back(*v);
-    const auto arg = [&](std::size_t i) { return i < args.size() ? args[i] : 0.0; };
-    if (head == "dash") wm.on_dash(arg(0), arg(1));
-    else if (head == "turn") wm.on_turn(arg(0));
-    else if (head == "turn_neck") wm.on_turn_neck(arg(0));
-    else if (head == "kick") wm.on_kick(arg(0), arg(1));
-    else if (head == "move") wm.on_move({arg(0), arg(1)});
-  }
-}
+using rcss::client::test::apply_sent;
 
 struct Replay {
   std::vector<BeliefLine> beliefs;  ///< one per (think)
@@ -82,17 +64,8 @@ Replay replay(const std::string& path) {
       continue;
     }
     wm->on_message(msg);
-    if (const auto* h = std::get_if<proto::Hear>(&msg); h && h->sender == proto::HearSender::kTeammate) {
-      if (const auto info = decode_say(h->message)) {
-        rcss::client::TeammateReport rep;
-        rep.unum = h->unum;
-        rep.ball_pos = info->ball_pos;
-        rep.ball_vel = info->ball_vel;
-        rep.ball_age = info->ball_age;
-        rep.speaker_kicked = info->kicked;
-        rep.speaker_pos = info->self_pos;
-        r.reports_taken += wm->on_teammate_report(rep);
-      }
+    if (const auto* h = std::get_if<proto::Hear>(&msg)) {
+      if (const auto report = teammate_report(*h)) r.reports_taken += wm->on_teammate_report(*report);
     }
   }
   return r;

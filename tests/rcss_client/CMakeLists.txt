@@ -7,6 +7,10 @@ ka_add_test(rcss_client_test
           client/player_client_test.cpp
   LIBS rcss_client)
 
+# Replaying recorded datagrams through a world model: shared by the world-model and the keepaway agent tests.
+add_library(ka_transcript_replay STATIC world/transcript_replay.cpp)
+target_link_libraries(ka_transcript_replay PUBLIC rcss_client)
+
 ka_add_test(rcss_client_world_test
-  SOURCES world/transcript_replay.cpp world/world_accuracy_test.cpp
-  LIBS rcss_client)
+  SOURCES world/world_accuracy_test.cpp
+  LIBS ka_transcript_replay)
