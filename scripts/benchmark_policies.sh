@@ -87,8 +87,8 @@ run_match() {
   local extra=() env_vars=()
   # minisim stops by itself after N episodes; a real rcssserver is stopped once its log has N lines.
   if [ "$server_name" = minisim ]; then extra=(--max-episodes "$n" --seed "$seed"); fi
-  # rcssserver writes its configuration files into ~/.rcssserver or $RCSS_CONF_DIR: keep them in the scratch dir.
-  if ((real_rcss)); then mkdir -p "$work/home"; env_vars=(HOME="$work/home" RCSS_CONF_DIR="$work/home"); fi
+  # shellcheck disable=SC2207
+  if ((real_rcss)); then env_vars=($(ka_rcssserver_env "$work/home")); fi
   # shellcheck disable=SC2046,SC2086
   env "${env_vars[@]}" $server_cmd $(ka_classic_server_args "$port" "$work") server::keepaway_start=1 "${server_args[@]}" \
     "${extra[@]}" >"$work/server.log" 2>&1 &

@@ -1,5 +1,5 @@
 # Shared shell functions for scripts that run keepaway matches: free ports, the classic set-up, process clean-up.
-# Source it; it defines ka_free_port, ka_classic_server_args and ka_run_match.
+# Source it; it defines ka_free_port, ka_classic_server_args and ka_rcssserver_env.
 
 # Prints a UDP port P such that P, P+1 and P+2 are free on 127.0.0.1.
 ka_free_port() {
@@ -28,4 +28,11 @@ ka_classic_server_args() {
        "server::stamina_inc_max=3500 server::synch_offset=80 server::visible_angle=360" \
        "server::game_logging=false server::text_logging=false" \
        "server::port=$port server::coach_port=$((port + 1)) server::olcoach_port=$((port + 2))"
+}
+
+# rcssserver writes server.conf, player.conf and CSVSaver.conf into ~/.rcssserver or $RCSS_CONF_DIR: prints the
+# environment (for env) that keeps them in scratch dir $1, which it creates.
+ka_rcssserver_env() {
+  mkdir -p "$1"
+  echo "HOME=$1 RCSS_CONF_DIR=$1"
 }

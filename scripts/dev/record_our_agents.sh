@@ -3,7 +3,7 @@
 # log, and keeper 1's and taker 1's datagrams (all five players' with --trace-all) as "< CYCLE TEXT" / "> CYCLE TEXT",
 # all cut at game time --cycles.
 # Usage: scripts/dev/record_our_agents.sh --out DIR [--server rcssserver|minisim] [--offset MS] [--cycles N]
-#        [--seed S] [--bin DIR] [--trace-all]
+#        [--seed S] [--bin DIR] [--trace-all]   (rcssserver: RCSSSERVER=/path/to/rcssserver)
 set -euo pipefail
 cd "$(dirname "$0")/../.."
 out="" server=rcssserver offset=80 cycles=150 seed=1 bin=build/bin trace_all=0
@@ -37,7 +37,9 @@ args="$(ka_classic_server_args "$port" "$raw") server::keepaway_start=1 server::
 server::game_logging=true server::game_log_dir=$raw server::game_log_fixed=true server::game_log_fixed_name=rcssserver"
 if [ "$server" = rcssserver ]; then
   # shellcheck disable=SC2086
-  /work/rcss/rcssserver.sh $args >"$raw/server.log" 2>&1 &
+  [ -x "${RCSSSERVER:-}" ] || { echo "record_our_agents: set RCSSSERVER=/path/to/rcssserver" >&2; exit 2; }
+  # shellcheck disable=SC2086,SC2046
+  env $(ka_rcssserver_env "$raw/home") "$RCSSSERVER" $args >"$raw/server.log" 2>&1 &
 else
   # shellcheck disable=SC2086
   "$bin/minisim" $args --seed "$seed" >"$raw/server.log" 2>&1 &
