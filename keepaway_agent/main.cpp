@@ -29,6 +29,8 @@ int main(int argc, char** argv) {
   long max_cycles = -1;
   int silence_ms = 5000;
   bool no_say = false;
+  std::string join_after, signal_join;
+  int join_delay_ms = 20;
   app.add_option("--role", role, "keeper or taker")->check(CLI::IsMember({"keeper", "taker"}));
   app.add_option("--keepers", keepers, "number of keepers n")->check(CLI::Range(2, 11));
   app.add_option("--takers", takers, "number of takers t")->check(CLI::Range(1, 11));
@@ -43,6 +45,13 @@ int main(int argc, char** argv) {
   app.add_option("--max-cycles", max_cycles, "stop after this many cycles (-1: until the server goes away)");
   app.add_option("--server-timeout-ms", silence_ms, "silence after which the server counts as gone")->check(CLI::Range(100, 600000));
   app.add_flag("--no-say", no_say, "do not share the ball and own position with (say ...)");
+  app.add_option("--join-after", join_after,
+                 "join chain: send the init only once this file exists (plus --join-delay-ms); the previous player's "
+                 "--signal-join");
+  app.add_option("--join-delay-ms", join_delay_ms, "join chain: wait this long after --join-after appears (default 20: "
+                 "inside the server's 50 ms pause before a think)")->check(CLI::Range(0, 10000));
+  app.add_option("--signal-join", signal_join,
+                 "join chain: FILE:N creates FILE at the N-th (think) after joining (N >= 1), releasing the next player");
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
@@ -64,6 +73,15 @@ int main(int argc, char** argv) {
   if (config.team.find_first_of(" ()\"") != std::string::npos) {
     std::cerr << "--team: '" << config.team << "' must not contain spaces, parentheses or quotes\n";
     return 2;
+  }
+
+  if (!signal_join.empty()) {
+    const auto colon = signal_join.rfind(':');
+    const std::string n = colon == std::string::npos ? "" : signal_join.substr(colon + 1);
+    if (colon == 0 || n.empty() || n.size() > 4 || n.find_first_not_of("0123456789") != std::string::npos || std::stoi(n) < 1) {
+      std::cerr << "--signal-join: '" << signal_join << "' must be FILE:N with N a number of thinks from 1 to 9999\n";
+      return 2;
+    }
   }
 
   std::unique_ptr<keepaway::Policy> policy;
@@ -89,6 +107,12 @@ int main(int argc, char** argv) {
     ropt.server_silence = std::chrono::milliseconds(silence_ms);
     ropt.max_cycles = max_cycles;
     ropt.stop = &g_stop;
+    ropt.join_after = join_after;
+    ropt.join_delay = std::chrono::milliseconds(join_delay_ms);
+    if (!signal_join.empty()) {
+      ropt.signal_file = signal_join.substr(0, signal_join.rfind(':'));
+      ropt.signal_after_thinks = std::stoi(signal_join.substr(signal_join.rfind(':') + 1));
+    }
     keepaway::KeepawayAgent agent(config, std::move(policy), rng, log);
     agent.set_policy_factory([&](int unum) { return keepaway::make_policy(policy_spec, keepers, takers, unum); });
     const auto end = keepaway::run_agent(agent, channel, ropt, *log);

@@ -3,6 +3,7 @@
 
 #include <atomic>
 #include <chrono>
+#include <filesystem>
 #include <memory>
 
 #include <spdlog/logger.h>
@@ -17,13 +18,21 @@ struct RunOptions {
   std::chrono::milliseconds server_silence{5000};  ///< no datagram this long after play started: the server went away
   long max_cycles = -1;                            ///< stop after this many cycles acted (-1: no limit)
   const std::atomic<bool>* stop = nullptr;         ///< set from a signal handler to stop cleanly
+  /// Join chain (who joins when sets how the players' see timers fall against each other): wait for this file
+  /// before sending the init, then join_delay more, so that the init lands in the server's pause before a think.
+  std::filesystem::path join_after;
+  std::chrono::milliseconds join_delay{20};
+  std::chrono::milliseconds join_wait_limit{120000};
+  /// After this many (think)s since joining, create signal_file: the next player's join_after.
+  std::filesystem::path signal_file;
+  int signal_after_thinks = 1;
 };
 
 /// Why the loop ended.
 enum class RunEnd { kServerGone, kCycleLimit, kStopped };
 
-/// Sends the init, then receives, updates and answers until the end. Throws rcss::client::NoReplyError when the
-/// server never answered and std::runtime_error when the init was refused.
+/// Sends the init (after join_after, when set), then receives, updates and answers until the end. Throws
+/// std::runtime_error when the server never answered, the init was refused or join_after never appeared.
 RunEnd run_agent(KeepawayAgent& agent, rcss::client::DatagramChannel& channel, const RunOptions& options,
                  spdlog::logger& log);
 

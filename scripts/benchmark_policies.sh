@@ -8,7 +8,9 @@
 #   --server-arg a server token (e.g. server::synch_offset=60), given after the classic set-up so that it wins
 #   --player-arg an extra flag for every keepaway_player (e.g. --no-say); flags the script sets cannot be repeated
 #   --matches    split each policy's episodes over M matches (default 10): the players' see timers fall against
-#                each other as they happen to join, which sets much of a match's mean, so one match is not a sample
+#                each other as they join, which sets much of a match's mean, so one match is not a sample. The
+#                players join one after another with gaps of 1-3 thinks drawn from the match's seed (joins.tsv), so
+#                match m sees the same arrangement on every server and a run repeats
 #   A real rcssserver (command named rcssserver*) gets a scratch HOME and RCSS_CONF_DIR, removed afterwards.
 #   Output in DIR: benchmark.csv, benchmark.png, per policy and match <tag>.<m>.kwy, per policy <tag>.episodes (the .kwy episode lines:
 #   episode, start, end, duration in 100 ms cycles, o|t), and policies.tsv (policy, its .episodes file).
@@ -90,22 +92,29 @@ run_match() {
   # shellcheck disable=SC2207
   if ((real_rcss)); then env_vars=($(ka_rcssserver_env "$work/home")); fi
   # shellcheck disable=SC2046,SC2086
-  env "${env_vars[@]}" $server_cmd $(ka_classic_server_args "$port" "$work") server::keepaway_start=1 "${server_args[@]}" \
+  env "${env_vars[@]}" $server_cmd $(ka_classic_server_args "$port" "$work") server::keepaway_start=2 "${server_args[@]}" \
     "${extra[@]}" >"$work/server.log" 2>&1 &
   local server=$!
   pids=("$server")
   local names=(keeper1 keeper2 keeper3 taker1 taker2)
+  # The join chain: player j joins once player j-1 has had gaps[j-1] thinks (keepers first, in number order).
+  local gaps; read -r -a gaps <<<"$(ka_join_gaps "$seed" "$match" 4)"
+  printf '%s\t%s\t%s\n' "$tag" "$match" "${gaps[*]}" >>"$out/joins.tsv"
   sleep 0.5
-  local i
-  for i in 1 2 3; do
-    "$bin/keepaway_player" --role keeper --keepers 3 --takers 2 --port "$port" --team keepers --policy "$policy" \
-      --seed $((seed * 100 + i)) --server-timeout-ms 2000 --log-level warn "${player_args[@]}" >"$work/keeper$i.log" 2>&1 &
-    pids+=("$!")
-  done
-  sleep 0.3
-  for i in 1 2; do
-    "$bin/keepaway_player" --role taker --keepers 3 --takers 2 --port "$port" --team takers \
-      --seed $((seed * 100 + 10 + i)) --server-timeout-ms 2000 --log-level warn "${player_args[@]}" >"$work/taker$i.log" 2>&1 &
+  local j chain
+  for j in 0 1 2 3 4; do
+    chain=()
+    ((j > 0)) && chain+=(--join-after "$work/join.$j")
+    ((j < 4)) && chain+=(--signal-join "$work/join.$((j + 1)):${gaps[j]}")
+    if ((j < 3)); then
+      "$bin/keepaway_player" --role keeper --keepers 3 --takers 2 --port "$port" --team keepers --policy "$policy" \
+        --seed $((seed * 100 + j + 1)) --server-timeout-ms 4000 --log-level warn "${chain[@]}" "${player_args[@]}" \
+        >"$work/${names[j]}.log" 2>&1 &
+    else
+      "$bin/keepaway_player" --role taker --keepers 3 --takers 2 --port "$port" --team takers \
+        --seed $((seed * 100 + 10 + j - 2)) --server-timeout-ms 4000 --log-level warn "${chain[@]}" "${player_args[@]}" \
+        >"$work/${names[j]}.log" 2>&1 &
+    fi
     pids+=("$!")
   done
   local kwy="$work/kwy.kwy" j rc
@@ -152,6 +161,7 @@ run_policy() {
   done
 }
 
+printf 'policy\tmatch\tjoin_gaps_thinks\n' >"$out/joins.tsv"
 csv="$out/benchmark.csv"
 echo "policy,episodes,mean_s,std_s,ci95_s,taken,out" >"$csv"
 printf 'policy\tepisodes_file\n' >"$out/policies.tsv"

@@ -73,6 +73,14 @@ void Server::receive(ClientKind kind, ClientId client, std::string_view datagram
   ++stats_.datagrams_in;
   auto it = sessions_.find(client);
   if (it == sessions_.end()) {
+    // rcssserver reads its sockets only while it waits for (done)s: an init sent during its 50 ms pause before a
+    // think is read after that think went out, so the newcomer's see timer starts with the next cycle's ticks.
+    // The first player to join an empty server is read likewise, after a think that went to nobody.
+    const bool awaiting_dones = think_outstanding_ && !all_done();
+    if (params_.server.synch_mode && options_.prekickoff_think_ms > 0 && !awaiting_dones && sim_->state().time <= 0) {
+      if (deferred_inits_.size() < 64) deferred_inits_.push_back({kind, client, std::string(datagram)});
+      return;
+    }
     handle_init(kind, client, datagram);
     return;
   }
@@ -408,7 +416,8 @@ std::int64_t Server::poll(std::int64_t now_ms) {
   const bool anyone_thinks = std::any_of(sessions_.begin(), sessions_.end(), [](const auto& kv) {
     return kv.second.kind == ClientKind::kPlayer || kv.second.eye;
   });
-  if (!anyone_thinks && sim_->state().play_mode == PlayMode::kBeforeKickOff) return now_ms + options_.idle_cycle_ms;
+  if (!anyone_thinks && deferred_inits_.empty() && sim_->state().play_mode == PlayMode::kBeforeKickOff)
+    return now_ms + options_.idle_cycle_ms;
   run_synch_until_think(now_ms);
   if (sim_->state().time <= 0) next_think_ms_ = now_ms + options_.prekickoff_think_ms;
   return sim_->state().time <= 0 && !think_outstanding_ ? next_think_ms_ : now_ms;
@@ -527,7 +536,12 @@ void Server::run_synch_until_think(std::int64_t now_ms) {
       case SynchEvent::kVisualTick: send_visual_tick(); break;
       case SynchEvent::kSynchVisual: send_synch_visuals(); break;
       case SynchEvent::kCoach: send_coach_visuals(); break;
-      case SynchEvent::kThink: send_think(); break;
+      case SynchEvent::kThink:
+        send_think();
+        for (auto& d : deferred_inits_)
+          if (sessions_.find(d.client) == sessions_.end()) handle_init(d.kind, d.client, d.datagram);
+        deferred_inits_.clear();
+        break;
     }
   }
   think_sent_ms_ = now_ms;

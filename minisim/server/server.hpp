@@ -127,6 +127,12 @@ class Server {
   ParsedCommands parsed_;
   std::unordered_map<ClientId, Session> sessions_;
   std::vector<ClientId> order_;                ///< clients in connection order (deterministic sending)
+  struct DeferredInit {
+    ClientKind kind;
+    ClientId client;
+    std::string datagram;
+  };
+  std::vector<DeferredInit> deferred_inits_;   ///< inits sent during the pause before a think, read after it
   std::vector<PlayerCommands> pending_;        ///< per player id, commands for the next step
   std::string text_;                           ///< reusable encode buffer
   VisualSensation visual_;

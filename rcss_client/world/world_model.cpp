@@ -413,9 +413,15 @@ bool WorldModel::on_teammate_report(const TeammateReport& r) {
     mate.last_seen_cycle = cycle_;
     used = true;
   }
+  // The ball as the classic players take it: a report replaces what this player saw only when its own view is
+  // stale, or when the report is newer and says the ball moves otherwise (a kick not seen yet), and never when the
+  // ball is near enough to see well.
   const int report_info_time = time_ - 1 - r.ball_age;
-  const bool newer = !ball_.known() || report_info_time > ball_info_time();
-  if (!kicked_last_step_ && (r.speaker_kicked || newer)) {
+  const bool newer = report_info_time > ball_info_time();
+  const bool far = ball_.pos.dist(self_.pos) > options_.report_near_m;
+  const bool stale = time_ - ball_info_time() > options_.report_stale_cycles;
+  const bool moves_otherwise = r.speaker_kicked || r.ball_vel.dist(ball_.vel) > options_.report_vel_change;
+  if (!kicked_last_step_ && (!ball_.known() || (far && (stale || (newer && moves_otherwise))))) {
     ball_.pos = r.ball_pos;
     ball_.vel = r.ball_vel;
     ball_var_ = 0.05 + 0.05 * r.ball_age;  // the codec's resolution and the speaker's own error, m^2

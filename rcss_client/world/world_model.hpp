@@ -82,6 +82,9 @@ struct WorldModelOptions {
   double conf_decay = 0.95;          ///< confidence kept per cycle while unseen
   double forget_below = 0.05;        ///< confidence under which an unseen player is forgotten (conf set to 0)
   double match_gate_m = 5.0;         ///< an anonymous sighting updates the nearest tracked player within this (plus its drift)
+  double report_near_m = 3.0;        ///< a teammate's report of a ball nearer than this is not taken
+  int report_stale_cycles = 3;       ///< own ball information older than this is replaced by any report
+  double report_vel_change = 0.3;    ///< m/cycle: a newer report whose ball velocity differs this much is taken
 };
 
 /// The world model. Feed it in arrival order: on_sense_body (predicts one step from the commands sent),

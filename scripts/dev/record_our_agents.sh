@@ -2,11 +2,13 @@
 # Records our agents (3 hand keepers, 2 takers) on rcssserver 15.0.1 or minisim: the game log, every player's debug
 # log, and keeper 1's and taker 1's datagrams (all five players' with --trace-all) as "< CYCLE TEXT" / "> CYCLE TEXT",
 # all cut at game time --cycles.
+# The players join in a chain with --gaps (thinks between joins; default: ka_join_gaps of the seed), so a recording on
+# either server with the same gaps has the same see arrangement.
 # Usage: scripts/dev/record_our_agents.sh --out DIR [--server rcssserver|minisim] [--offset MS] [--cycles N]
-#        [--seed S] [--bin DIR] [--trace-all]   (rcssserver: RCSSSERVER=/path/to/rcssserver)
+#        [--seed S] [--gaps "G1 G2 G3 G4"] [--bin DIR] [--trace-all]   (rcssserver: RCSSSERVER=/path/to/rcssserver)
 set -euo pipefail
 cd "$(dirname "$0")/../.."
-out="" server=rcssserver offset=80 cycles=150 seed=1 bin=build/bin trace_all=0
+out="" server=rcssserver offset=80 cycles=150 seed=1 bin=build/bin trace_all=0 gaps=""
 while (($#)); do
   case "$1" in
     --out) out=$2; shift 2 ;;
@@ -14,9 +16,10 @@ while (($#)); do
     --offset) offset=$2; shift 2 ;;
     --cycles) cycles=$2; shift 2 ;;
     --seed) seed=$2; shift 2 ;;
+    --gaps) gaps=$2; shift 2 ;;
     --bin) bin=$2; shift 2 ;;
     --trace-all) trace_all=1; shift ;;
-    -h|--help) sed -n '2,6p' "$0"; exit 0 ;;
+    -h|--help) sed -n '2,8p' "$0"; exit 0 ;;
     *) echo "record_our_agents: unknown argument '$1' (see --help)" >&2; exit 2 ;;
   esac
 done
@@ -24,16 +27,20 @@ done
 case "$server" in rcssserver|minisim) ;; *) echo "record_our_agents: --server must be rcssserver or minisim" >&2; exit 2 ;; esac
 [ -x "$bin/keepaway_player" ] || { echo "record_our_agents: $bin/keepaway_player is missing" >&2; exit 1; }
 mkdir -p "$out/raw"
+rm -f "$out"/raw/join.*  # a chain left by an earlier recording would start every player at once
 out=$(cd "$out" && pwd)
 raw=$out/raw
 source scripts/lib_match.sh
+[ -n "$gaps" ] || gaps=$(ka_join_gaps "$seed" 1 4)
+read -r -a gap <<<"$gaps"
+((${#gap[@]} == 4)) || { echo "record_our_agents: --gaps wants 4 numbers of thinks, got '$gaps'" >&2; exit 2; }
 
 pids=()
 cleanup() { for p in "${pids[@]}"; do kill -CONT "$p" 2>/dev/null || true; kill "$p" 2>/dev/null || true; done; }
 trap cleanup EXIT
 
 port=$(ka_free_port)
-args="$(ka_classic_server_args "$port" "$raw") server::keepaway_start=1 server::synch_offset=$offset \
+args="$(ka_classic_server_args "$port" "$raw") server::keepaway_start=2 server::synch_offset=$offset \
 server::game_logging=true server::game_log_dir=$raw server::game_log_fixed=true server::game_log_fixed_name=rcssserver"
 if [ "$server" = rcssserver ]; then
   # shellcheck disable=SC2086
@@ -47,11 +54,15 @@ fi
 srv=$!
 pids+=("$srv")
 sleep 0.3
-player() {  # role team name level seed
+joined=0
+player() {  # role team name level seed: the next link of the join chain
+  local chain=()
+  ((joined > 0)) && chain+=(--join-after "$raw/join.$joined")
+  ((joined < 4)) && chain+=(--signal-join "$raw/join.$((joined + 1)):${gap[joined]}")
   "$bin/keepaway_player" --role "$1" --keepers 3 --takers 2 --port "$port" --team "$2" --policy hand --seed "$5" \
-    --log-level "$4" >"$raw/$3.log" 2>&1 &
+    --log-level "$4" --server-timeout-ms 4000 "${chain[@]}" >"$raw/$3.log" 2>&1 &
   pids+=("$!")
-  sleep 0.1
+  joined=$((joined + 1))
 }
 others=debug traced="keeper1 taker1"
 if ((trace_all)); then others=trace traced="keeper1 keeper2 keeper3 taker1 taker2"; fi
@@ -97,4 +108,4 @@ for who in $traced; do
     awk -v n="$cycles" '{ line[NR] = $0; if ($2 + 0 <= n && $3 == "(done)") last = NR }
       END { for (i = 1; i <= last; ++i) print line[i] }' >"$out/${who}.txt"
 done
-echo "record_our_agents: $server, synch_offset $offset, cut at game time $cycles: $out (raw logs in $raw)"
+echo "record_our_agents: $server, synch_offset $offset, join gaps $gaps, cut at game time $cycles: $out (raw logs in $raw)"

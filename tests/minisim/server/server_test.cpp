@@ -97,14 +97,48 @@ TEST(Server, BeforeTheClockStartsCyclesComeAtRcssserversPace) {
   options.prekickoff_think_ms = 50;  // as the minisim program sets it
   Server server(params, 1, options, out, nullptr);
   server.receive(ClientKind::kPlayer, 1, with_nul("(init Keepers (version 15))"), 0);
-  server.poll(0);  // the first think
-  server.receive(ClientKind::kPlayer, 1, with_nul("(done)"), 1);
+  server.poll(0);   // a think to nobody, then the init is read
+  server.poll(50);  // the player's first think
+  ASSERT_EQ(out.count(1, "think"), 1);
+  server.receive(ClientKind::kPlayer, 1, with_nul("(done)"), 51);
   const auto cycles = server.stats().cycles;
   // rcssserver sleeps 50 ms in each think while the game time is 0: the next cycle is not due before then.
-  EXPECT_EQ(server.poll(1), options.prekickoff_think_ms);
+  EXPECT_EQ(server.poll(51), 100);
   EXPECT_EQ(server.stats().cycles, cycles);
-  server.poll(options.prekickoff_think_ms);
+  server.poll(100);
   EXPECT_EQ(server.stats().cycles, cycles + 1);
+}
+
+TEST(Server, AnInitSentDuringThePauseBeforeAThinkIsReadAfterThatThink) {
+  // rcssserver reads its sockets only while it waits for (done)s, so a player that joins a waiting server misses
+  // the think that ends the pause, and its see timer starts one cycle later than the moment it sent its init.
+  const MatchParams params = make_params(true);
+  RecordingOutbox out;
+  ServerOptions options;
+  options.prekickoff_think_ms = 50;
+  Server server(params, 1, options, out, nullptr);
+  server.receive(ClientKind::kPlayer, 1, with_nul("(init Keepers (version 15))"), 0);
+  EXPECT_TRUE(out.sent[1].empty());
+  server.poll(0);
+  ASSERT_FALSE(out.sent[1].empty());
+  EXPECT_EQ(out.sent[1][0], "(init l 1 before_kick_off)");
+  EXPECT_EQ(out.count(1, "think"), 0);
+  server.poll(50);
+  EXPECT_EQ(out.count(1, "think"), 1);
+  server.receive(ClientKind::kPlayer, 1, with_nul("(done)"), 51);
+  server.receive(ClientKind::kPlayer, 2, with_nul("(init Keepers (version 15))"), 70);
+  EXPECT_TRUE(out.sent[2].empty());
+  EXPECT_EQ(server.poll(70), 100);
+  EXPECT_TRUE(out.sent[2].empty());
+  server.poll(100);
+  EXPECT_EQ(out.count(1, "think"), 2);
+  ASSERT_FALSE(out.sent[2].empty());
+  EXPECT_EQ(out.sent[2][0], "(init l 2 before_kick_off)");
+  EXPECT_EQ(out.count(2, "think"), 0);
+  server.receive(ClientKind::kPlayer, 1, with_nul("(done)"), 101);
+  server.poll(150);
+  EXPECT_EQ(out.count(1, "think"), 3);
+  EXPECT_EQ(out.count(2, "think"), 1);
 }
 
 TEST(Server, RefusesATrainerOutsideCoachModeAsRcssserver) {
