@@ -3,6 +3,7 @@ add_library(keepaway
   actions.cpp
   agent.cpp
   belief_errors.cpp
+  join_gaps.cpp
   keeper.cpp
   policy.cpp
   policy_file.cpp

@@ -9,6 +9,7 @@
 #include <random>
 
 #include "keepaway_agent/agent.hpp"
+#include "keepaway_agent/join_gaps.hpp"
 #include "keepaway_agent/policy.hpp"
 #include "keepaway_agent/runner.hpp"
 #include "rcss_client/net/udp_channel.hpp"
@@ -30,6 +31,7 @@ int main(int argc, char** argv) {
   int silence_ms = 5000;
   bool no_say = false;
   std::string join_after, signal_join;
+  std::vector<std::uint64_t> print_gaps;
   int join_delay_ms = 20;
   app.add_option("--role", role, "keeper or taker")->check(CLI::IsMember({"keeper", "taker"}));
   app.add_option("--keepers", keepers, "number of keepers n")->check(CLI::Range(2, 11));
@@ -52,10 +54,25 @@ int main(int argc, char** argv) {
                  "inside the server's 50 ms pause before a think)")->check(CLI::Range(0, 10000));
   app.add_option("--signal-join", signal_join,
                  "join chain: FILE:N creates FILE at the N-th (think) after joining (N >= 1), releasing the next player");
+  app.add_option("--print-join-gaps", print_gaps,
+                 "print the COUNT join gaps of a match seed (keepaway::join_gaps, for scripts that chain players) "
+                 "and exit")
+      ->expected(2)
+      ->type_name("SEED COUNT");
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
     return app.exit(e) == 0 ? 0 : 2;
+  }
+  if (!print_gaps.empty()) {
+    if (print_gaps[1] > 64) {
+      std::cerr << "--print-join-gaps: COUNT " << print_gaps[1] << " is out of range (allowed: 0..64)\n";
+      return 2;
+    }
+    const auto gaps = keepaway::join_gaps(print_gaps[0], static_cast<int>(print_gaps[1]));
+    for (std::size_t i = 0; i < gaps.size(); ++i) std::cout << (i ? " " : "") << gaps[i];
+    std::cout << "\n";
+    return 0;
   }
 
   auto log = spdlog::stderr_color_mt("keepaway");

@@ -17,6 +17,9 @@ struct EvalRequest {
   int episodes = 0;         ///< episodes to play (>= 1)
   std::uint64_t seed = 0;   ///< seed of the match (server and players derive theirs from it)
   std::string label;        ///< names the evaluation in logs and errors, e.g. "g3-i17-nd"
+  /// Non-empty: the keepers play this policy ("hand", "random", "hold", "nn:FILE") and `genome` is not used; for
+  /// benchmarks beside the genomes. Evaluators of real matches support it; the fake one refuses it.
+  std::string keeper_policy;
 };
 
 /// Durations of the episodes of one evaluation.

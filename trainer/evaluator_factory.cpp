@@ -3,6 +3,7 @@
 
 #include <stdexcept>
 
+#include "keepaway_agent/join_gaps.hpp"
 #include "trainer/fake_evaluator.hpp"
 #include "trainer/policy_export.hpp"
 
@@ -24,7 +25,10 @@ nlohmann::json to_json(const EvaluatorSettings& s) {
           {"kickoff", kickoff_name(p.kickoff)},
           {"launch_gap_ms", p.launch_gap_ms},
           {"connect_timeout_s", p.connect_timeout_s},
-          {"join_cycles", s.join_cycles}};
+          {"join_cycles", keepaway::join_cycles_name(s.join_cycles)},
+          {"final_episodes", s.final_episodes},
+          {"final_matches", s.final_matches},
+          {"final_rcssserver_cmd", s.final_rcssserver_cmd}};
 }
 
 EvaluatorSettings evaluator_settings_from_json(const nlohmann::json& j) {
@@ -46,7 +50,19 @@ EvaluatorSettings evaluator_settings_from_json(const nlohmann::json& j) {
     p.kickoff = kickoff_from_name(j.at("kickoff").get<std::string>());
     p.launch_gap_ms = j.at("launch_gap_ms").get<int>();
     p.connect_timeout_s = j.at("connect_timeout_s").get<double>();
-    s.join_cycles = j.value("join_cycles", 0);  // absent in checkpoints written before the option existed
+    // Absent in checkpoints written before the option existed; a number in those written before "seeded".
+    if (!j.contains("join_cycles")) {
+      s.join_cycles = 0;
+    } else if (j.at("join_cycles").is_number_integer()) {
+      s.join_cycles = keepaway::parse_join_cycles(std::to_string(j.at("join_cycles").get<int>()));
+    } else {
+      s.join_cycles = keepaway::parse_join_cycles(j.at("join_cycles").get<std::string>());
+    }
+    // Absent in checkpoints written before the final benchmark existed: none.
+    s.final_episodes = j.value("final_episodes", 0);
+    s.final_matches = j.value("final_matches", 10);
+    s.final_rcssserver_cmd = j.value("final_rcssserver_cmd", std::vector<std::string>{});
+    if (s.final_episodes < 0 || s.final_matches < 1) throw std::invalid_argument("final_episodes/final_matches out of range");
     return s;
   } catch (const nlohmann::json::exception& e) {
     throw std::invalid_argument(std::string("malformed evaluator settings: ") + e.what());
@@ -58,6 +74,7 @@ std::unique_ptr<Evaluator> make_evaluator(const EvaluatorSettings& settings, con
   if (settings.kind == "fake") return std::make_unique<FakeEvaluator>();
   if (settings.kind == "process") {
     ProcessEvaluatorOptions options = settings.process;
+    options.join_cycles = settings.join_cycles;
     options.keepers = layout.keepers;
     options.takers = layout.takers;
     options.write_policy = [layout](const Genome& genome, const std::filesystem::path& path) {

@@ -18,9 +18,15 @@ namespace trainer {
 struct EvaluatorSettings {
   std::string kind = "process";      ///< "process" (matches as processes) or "fake" (function of the genes)
   ProcessEvaluatorOptions process;   ///< used when kind == "process" (write_policy is filled by make_evaluator)
-  /// In-process matches: server cycles run after each player joins, so the players' vision timers start at
-  /// different cycles as when processes join a running server (0: all join before the first cycle)
+  /// Cycles (thinks) between one player's join and the next's, so the players' vision timers start at different
+  /// cycles as when processes join a running server: 0..1000, or keepaway::kSeededJoinGaps (each match draws its
+  /// gaps from its seed). 0: all join before the first cycle.
   int join_cycles = 0;
+  /// After post-evolution the result is benchmarked against hand-coded: this many episodes per policy (0: none),
+  /// over final_matches matches, in-process on minisim and, when final_rcssserver_cmd is set, on that rcssserver.
+  int final_episodes = 0;
+  int final_matches = 10;
+  std::vector<std::string> final_rcssserver_cmd;
 };
 
 /// JSON of the settings (without the write_policy callback).

@@ -18,7 +18,9 @@ std::vector<EvalResult> FakeEvaluator::evaluate(std::span<const EvalRequest> req
   std::vector<EvalResult> results(requests.size());
   for (std::size_t i = 0; i < requests.size(); ++i) {
     const EvalRequest& r = requests[i];
-    if (r.genome == nullptr || r.episodes < 1) throw EvaluationError("fake evaluator: bad request " + r.label);
+    if (r.genome == nullptr || r.episodes < 1 || !r.keeper_policy.empty()) {
+      throw EvaluationError("fake evaluator: bad request " + r.label + " (it plays genomes only)");
+    }
     const double mean = expected_duration_s(*r.genome);
     std::mt19937_64 rng(r.seed);
     std::normal_distribution<double> noise(0.0, options_.noise_s);

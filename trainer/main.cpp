@@ -1,6 +1,7 @@
 // trainer: evolves keeper network policies with the three-phase GA (issue 5); flags, config file, resume.
 #include <unistd.h>
 
+#include <cstdlib>
 #include <filesystem>
 #include <iostream>
 #include <sstream>
@@ -11,6 +12,7 @@
 #include <spdlog/sinks/stdout_color_sinks.h>
 #include <spdlog/spdlog.h>
 
+#include "keepaway_agent/join_gaps.hpp"
 #include "keepaway_agent/policy_file.hpp"
 #include "trainer/inprocess/in_process_evaluator.hpp"
 #include "trainer/policy_export.hpp"
@@ -113,14 +115,13 @@ int main(int argc, char** argv) {
   app.add_option("--evaluator", ev.kind, "inprocess (matches in this process, deterministic), process (matches as processes) or fake (a function of "
                  "the genes, for tests)")
       ->capture_default_str();
-  ev.join_cycles = 1;
-  auto* join_opt = app.add_option(
-      "--join-cycles", ev.join_cycles,
-      "in-process evaluator: server cycles run after each player joins, so the players' vision timers start at "
-      "different cycles, as in a match whose players join a running server (scripts/benchmark_policies.sh, any "
-      "rcssserver match); 0: all join before the first cycle, which is what --evaluator process with --kickoff held "
-      "gives, and policies evolved so keep the ball longer there than in such matches");
-  join_opt->capture_default_str();
+  std::string join_cycles = "seeded";
+  app.add_option("--join-cycles", join_cycles,
+                 "cycles between one player's join and the next's, so the players' vision timers start at different "
+                 "cycles, as in a match whose players join a running server: seeded (default: each match draws its "
+                 "gaps, 1-3, from its seed, covering the arrangements a real match can have), or a number 0..1000 "
+                 "for every gap (0: all join before the first cycle)")
+      ->capture_default_str();
   app.add_option("--server-cmd", server_cmd, "server program and leading arguments (default: minisim beside trainer)");
   app.add_option("--player-cmd", player_cmd, "player program and leading arguments (default: keepaway_player)");
   app.add_option("--server-arg", ev.process.server_args, "extra server token, e.g. server::min_dash_power=-100 "
@@ -144,6 +145,19 @@ int main(int argc, char** argv) {
                  "(it starts by itself, e.g. --server-arg server::keepaway_start=1)");
   app.add_option("--launch-gap-ms", ev.process.launch_gap_ms, "pause between player launches, ms")
       ->capture_default_str();
+  ev.final_episodes = 1000;
+  app.add_option("--final-episodes", ev.final_episodes,
+                 "after post-evolution, benchmark the result against hand-coded with this many fresh episodes per "
+                 "policy, in-process on minisim and on --final-rcssserver when given; into result.json (0: none)")
+      ->capture_default_str()
+      ->check(CLI::Range(0, 1000000));
+  app.add_option("--final-matches", ev.final_matches, "matches the final benchmark's episodes are spread over")
+      ->capture_default_str()
+      ->check(CLI::Range(1, 100000));
+  const char* rcss_env = std::getenv("RCSSSERVER");
+  std::string final_rcssserver = rcss_env != nullptr ? rcss_env : "";
+  app.add_option("--final-rcssserver", final_rcssserver,
+                 "rcssserver program for the final benchmark (default: $RCSSSERVER when set; empty: minisim only)");
   app.add_option("--plot-script", plot_script, "learning-curve script (empty: none)")->capture_default_str();
   app.add_option("--stop-after-generation", stop_after, "exit after checkpointing this generation (then --resume)");
   app.add_option("--log-level", log_level, "trace, debug, info, warn, error")->capture_default_str();
@@ -174,9 +188,10 @@ int main(int argc, char** argv) {
     } catch (const std::invalid_argument& e) {
       throw CLI::ValidationError(e.what());
     }
-    if (ev.kind != "inprocess") {
-      if (join_opt->count() > 0) throw CLI::ValidationError("--join-cycles applies to --evaluator inprocess only");
-      ev.join_cycles = 0;
+    try {
+      ev.join_cycles = keepaway::parse_join_cycles(join_cycles);
+    } catch (const std::invalid_argument& e) {
+      throw CLI::ValidationError(e.what());
     }
     if (jobs < 1 || jobs > 256) throw CLI::ValidationError("--jobs " + std::to_string(jobs) + " is out of range (1..256)");
     if (stop_after < -1) throw CLI::ValidationError("--stop-after-generation must be >= 0");
@@ -220,15 +235,20 @@ int main(int argc, char** argv) {
       ev.process.kickoff = kickoff_mode;
       if (ev.process.launch_gap_ms < 0) throw CLI::ValidationError("--launch-gap-ms must be >= 0");
       if (ev.process.match_timeout_s < 0) throw CLI::ValidationError("--match-timeout must be >= 0");
+      ev.final_rcssserver_cmd = split_words(final_rcssserver);
+      if (!ev.final_rcssserver_cmd.empty() && ev.final_rcssserver_cmd.front().find('/') != std::string::npos) {
+        ev.final_rcssserver_cmd.front() = fs::absolute(ev.final_rcssserver_cmd.front()).string();
+      }
       ev.process.work_dir = work_dir.empty() ? fs::absolute(fs::path(out_dir) / "matches") : fs::absolute(work_dir);
       spec.evaluator = ev;
       spec.command = command;
     }
     spec.evaluator.process.jobs = jobs;
-    if (spec.evaluator.kind == "inprocess") {
+    {
       const bool paired = spec.ga.common_seeds;
       spec.evaluator_factory = [paired](const trainer::EvaluatorSettings& s, const trainer::GenomeLayout& layout,
                                   std::shared_ptr<spdlog::logger> logger) -> std::unique_ptr<trainer::Evaluator> {
+        if (s.kind != "inprocess") return trainer::make_evaluator(s, layout, std::move(logger));
         trainer::inprocess::InProcessEvaluatorOptions o;
         o.layout = layout;
         o.jobs = s.process.jobs;

@@ -15,6 +15,7 @@
 #include <stdexcept>
 #include <thread>
 
+#include "keepaway_agent/join_gaps.hpp"
 #include "trainer/classic_setup.hpp"
 #include "trainer/coach_start.hpp"
 #include "trainer/kwy_log.hpp"
@@ -168,15 +169,30 @@ std::vector<std::string> ProcessEvaluator::player_command(const EvalRequest& req
       "--role", keeper ? "keeper" : "taker", "--keepers", std::to_string(options_.keepers), "--takers",
       std::to_string(options_.takers), "--host", "127.0.0.1", "--port", std::to_string(player_port), "--team",
       keeper ? options_.keeper_team : options_.taker_team, "--policy",
-      keeper ? "nn:" + policy.string() : options_.taker_policy, "--seed",
+      keeper ? (request.keeper_policy.empty() ? "nn:" + policy.string() : request.keeper_policy) : options_.taker_policy,
+      "--seed",
       std::to_string(match_stream_seed(request.seed, player_stream_name(options_.keepers, index)))};
   argv.insert(argv.end(), args.begin(), args.end());
+  const std::vector<int> gaps = join_gaps(request);
+  if (options_.kickoff != Kickoff::kHeld && options_.join_cycles != 0) {
+    // The chain: player i joins once player i - 1 has had its gap of thinks (the trainer cannot pace rcssserver).
+    const fs::path dir = policy.parent_path();
+    if (index > 0) argv.insert(argv.end(), {"--join-after", (dir / ("join." + std::to_string(index))).string()});
+    if (index + 1 < options_.keepers + options_.takers) {
+      argv.insert(argv.end(), {"--signal-join", (dir / ("join." + std::to_string(index + 1))).string() + ":" +
+                                                    std::to_string(std::max(gaps[static_cast<std::size_t>(index)], 1))});
+    }
+  }
   if (options_.kickoff == Kickoff::kHeld) {
     // A joined player hears nothing until everybody has: it must not take the silence for a vanished server.
     const auto ms = static_cast<long long>(std::ceil(attempt_timeout_s(request) * 1000.0));
     argv.insert(argv.end(), {"--server-timeout-ms", std::to_string(std::clamp(ms, 100LL, 600000LL))});
   }
   return argv;
+}
+
+std::vector<int> ProcessEvaluator::join_gaps(const EvalRequest& request) const {
+  return keepaway::match_join_gaps(options_.join_cycles, request.seed, options_.keepers + options_.takers);
 }
 
 double ProcessEvaluator::attempt_timeout_s(const EvalRequest& request) const {
@@ -188,7 +204,7 @@ ProcessEvaluator::Attempt ProcessEvaluator::run_attempt_(const EvalRequest& requ
   fs::remove_all(dir);
   fs::create_directories(dir);
   const fs::path policy = dir / "policy.json";
-  options_.write_policy(*request.genome, policy);
+  if (request.keeper_policy.empty()) options_.write_policy(*request.genome, policy);
 
   const std::vector<int> ports = pick_free_udp_ports(3);
   const auto server_argv = server_command(request, ports, dir);
@@ -265,6 +281,7 @@ ProcessEvaluator::Attempt ProcessEvaluator::run_attempt_(const EvalRequest& requ
   }
 
   const int total = options_.keepers + options_.takers;
+  const std::vector<int> gaps = join_gaps(request);
   for (int i = 0; i < total; ++i) {
     const bool keeper = i < options_.keepers;
     std::string name = player_stream_name(options_.keepers, i);
@@ -291,6 +308,16 @@ ProcessEvaluator::Attempt ProcessEvaluator::run_attempt_(const EvalRequest& requ
         log_->warn("match {}: no new server socket for {} within {} s; no longer waiting for connections",
                    request.label, name, options_.connect_timeout_s);
         count_connections = false;
+      }
+    }
+    if (held && i + 1 < total) {
+      // The next player joins after this one's gap of cycles, which the trainer releases one (done) at a time.
+      for (int c = 0; c < gaps[static_cast<std::size_t>(i)]; ++c) {
+        std::string error;
+        if (!coach.send("(done)") || !coach.await("(think)", options_.connect_timeout_s, error)) {
+          if (auto e = server.poll()) return fail("the server ended (" + e->describe() + ") while the players joined");
+          return fail(error.empty() ? "cannot send (done) to the server" : error);
+        }
       }
     }
   }
@@ -368,7 +395,7 @@ EvalResult ProcessEvaluator::run_match_(const EvalRequest& request) const {
 std::vector<EvalResult> ProcessEvaluator::evaluate(std::span<const EvalRequest> requests) {
   std::vector<EvalResult> results(requests.size());
   run_requests_in_parallel(requests.size(), options_.jobs, [&](std::size_t i) {
-    if (requests[i].genome == nullptr || requests[i].episodes < 1) {
+    if ((requests[i].genome == nullptr && requests[i].keeper_policy.empty()) || requests[i].episodes < 1) {
       throw EvaluationError("bad evaluation request " + requests[i].label);
     }
     results[i] = run_match_(requests[i]);

@@ -55,6 +55,10 @@ struct ProcessEvaluatorOptions {
   ConnectWait connect_wait = ConnectWait::kSockets;
   Kickoff kickoff = Kickoff::kHeld;      ///< kHeld needs minisim_flags (minisim)
   int launch_gap_ms = 20;                ///< pause between launches, ms
+  /// Thinks between one player's join and the next's (EvaluatorSettings::join_cycles): held, the trainer releases
+  /// that many cycles after each join; otherwise the players join in a chain (keepaway_player --join-after,
+  /// --signal-join). 0: every player as soon as the previous one is in.
+  int join_cycles = 0;
   double connect_timeout_s = 5.0;        ///< longest wait for one connection (then go on), s
   double cycle_s = 0.1;                  ///< duration of one simulator cycle, s
   /// Writes the keepers' policy file for a genome (required).
@@ -76,9 +80,12 @@ class ProcessEvaluator final : public Evaluator {
   /// --synch-timeout-ms of the attempt's timeout, so no cycle ever goes on without a client's (done)).
   std::vector<std::string> server_command(const EvalRequest& request, const std::vector<int>& ports,
                                           const std::filesystem::path& log_dir) const;
-  /// The player command line of player `index` (0-based, keepers first) of one match.
+  /// The player command line of player `index` (0-based, keepers first) of one match; a join chain's files go
+  /// beside `policy`.
   std::vector<std::string> player_command(const EvalRequest& request, int index, int player_port,
                                           const std::filesystem::path& policy) const;
+  /// Thinks after player i's join before player i + 1 joins (keepaway::match_join_gaps of the request's seed).
+  std::vector<int> join_gaps(const EvalRequest& request) const;
   /// Seconds one attempt of `request` may take: match_timeout_s, or 60 + 10 per episode.
   double attempt_timeout_s(const EvalRequest& request) const;
 

@@ -6,6 +6,8 @@
 #include <stdexcept>
 #include <thread>
 
+#include "trainer/final_benchmark.hpp"
+#include "trainer/match_seeds.hpp"
 #include "trainer/policy_export.hpp"
 #include "trainer/run_files.hpp"
 #include "trainer/subprocess.hpp"
@@ -125,7 +127,8 @@ void TrainingRun::finish_(const GaState& state) {
                                  {"stop_reason", state.stop_reason}, {"best_id", best.id},
                                  {"best_fitness", best.fitness},   {"best_episodes", best.episodes},
                                  {"evaluations", state.total_evaluations}, {"episodes", state.total_episodes},
-                                 {"final_scores", finals},         {"command", spec_.command}};
+                                 {"final_scores", finals},         {"command", spec_.command},
+                                 {"benchmark", final_benchmark_(best)}};
   write_file_atomic(spec_.dir / RunFiles::kResult, result.dump(1) + "\n");
   log_->info("done after {} generations ({}): best {:.2f} s over {} episodes (id {}), {} episodes in all; policy {}",
              state.generation, state.stop_reason, best.fitness, best.episodes, best.id, state.total_episodes,
@@ -144,10 +147,54 @@ void TrainingRun::finish_(const GaState& state) {
   }
 }
 
+std::unique_ptr<Evaluator> TrainingRun::build_evaluator_(const EvaluatorSettings& settings) const {
+  return spec_.evaluator_factory ? spec_.evaluator_factory(settings, spec_.ga.layout, log_)
+                                 : make_evaluator(settings, spec_.ga.layout, log_);
+}
+
+nlohmann::json TrainingRun::final_benchmark_(const Individual& best) const {
+  nlohmann::json out = nlohmann::json::array();
+  const EvaluatorSettings& ev = spec_.evaluator;
+  if (ev.final_episodes <= 0 || ev.kind == "fake") return out;
+  std::vector<std::pair<std::string, EvaluatorSettings>> servers;
+  EvaluatorSettings minisim = ev;
+  minisim.kind = "inprocess";
+  servers.emplace_back("minisim", minisim);
+  if (!ev.final_rcssserver_cmd.empty()) {
+    EvaluatorSettings rcss = ev;
+    rcss.kind = "process";
+    rcss.process.server_cmd = ev.final_rcssserver_cmd;
+    rcss.process.minisim_flags = false;
+    rcss.process.kickoff = Kickoff::kTrainer;
+    rcss.process.connect_wait = ConnectWait::kGap;
+    rcss.process.work_dir = spec_.dir / "final-benchmark";
+    servers.emplace_back("rcssserver", rcss);
+  }
+  const std::uint64_t seed = match_stream_seed(spec_.ga.seed, "final-benchmark");
+  for (const auto& [server, settings] : servers) {
+    log_->info("final benchmark on {}: the result and hand-coded, {} episodes each over {} matches ...", server,
+               ev.final_episodes, ev.final_matches);
+    const auto t0 = std::chrono::steady_clock::now();
+    try {
+      const auto evaluator = build_evaluator_(settings);
+      const BenchmarkResult b =
+          run_final_benchmark(*evaluator, server, best.genome, ev.final_episodes, ev.final_matches, seed);
+      log_->info("final benchmark on {}: evolved {:.2f} s (+/-{:.2f}), hand-coded {:.2f} s (+/-{:.2f}), gain {:.3f}, "
+                 "difference {:+.2f} s (+/-{:.2f}), {:.0f} s",
+                 server, b.evolved.mean_s, b.evolved.ci95_s, b.hand.mean_s, b.hand.ci95_s, b.gain, b.diff_s,
+                 b.diff_ci95_s, std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
+      out.push_back(to_json(b));
+    } catch (const std::exception& e) {
+      // The run's result stands; a benchmark that could not be played is reported, not faked.
+      log_->error("final benchmark on {} failed: {}", server, e.what());
+      out.push_back({{"server", server}, {"error", e.what()}});
+    }
+  }
+  return out;
+}
+
 bool TrainingRun::run(GaState& state) {
-  const std::unique_ptr<Evaluator> evaluator = spec_.evaluator_factory
-                                                   ? spec_.evaluator_factory(spec_.evaluator, spec_.ga.layout, log_)
-                                                   : make_evaluator(spec_.evaluator, spec_.ga.layout, log_);
+  const std::unique_ptr<Evaluator> evaluator = build_evaluator_(spec_.evaluator);
   ThreePhaseGa ga(spec_.ga, *evaluator, log_);
   log_->info("run {}: seed {}, evaluator {}, phase {}, generation {}", spec_.dir.string(), spec_.ga.seed,
              evaluator->name(), phase_name(state.phase), state.generation);

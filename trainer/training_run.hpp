@@ -7,6 +7,7 @@
 #include <memory>
 #include <string>
 
+#include <nlohmann/json.hpp>
 #include <spdlog/logger.h>
 
 #include "trainer/evaluator_factory.hpp"
@@ -44,6 +45,9 @@ class TrainingRun {
  private:
   void after_step_(GaState& state, double step_wall_s);
   void finish_(const GaState& state);
+  /// The final benchmark's results (EvaluatorSettings::final_episodes), one per server.
+  nlohmann::json final_benchmark_(const Individual& best) const;
+  std::unique_ptr<Evaluator> build_evaluator_(const EvaluatorSettings& settings) const;
 
   RunSpec spec_;
   std::shared_ptr<spdlog::logger> log_;

@@ -3,6 +3,8 @@
 #include "trainer/process_evaluator.hpp"
 
 #include <gtest/gtest.h>
+
+#include "keepaway_agent/join_gaps.hpp"
 #include <spdlog/sinks/null_sink.h>
 #include <sys/wait.h>
 #include <unistd.h>
@@ -126,6 +128,36 @@ TEST_F(ProcessEvaluatorTest, HeldKickoffWaitsForEveryDoneAndKeepsPlayersPatient)
   const auto seed_of = [](const std::vector<std::string>& argv) { return *(std::find(argv.begin(), argv.end(), "--seed") + 1); };
   EXPECT_NE(seed_of(keeper), seed_of(held.player_command(reqs[0], 3, 7001, "/p.json")));
   EXPECT_NE(seed_of(keeper), seed_of(held.player_command(requests(2, 10)[1], 0, 7001, "/p.json")));
+}
+
+TEST_F(ProcessEvaluatorTest, WithoutTheHeldClockPlayersJoinInAChainWithTheMatchsGaps) {
+  auto o = options("ok");
+  o.kickoff = Kickoff::kServer;
+  o.minisim_flags = false;
+  o.join_cycles = keepaway::kSeededJoinGaps;
+  ProcessEvaluator ev(o, quiet());
+  const auto reqs = requests(1, 10);
+  const auto gaps = ev.join_gaps(reqs[0]);
+  ASSERT_EQ(gaps, keepaway::join_gaps(reqs[0].seed, 5));
+  const auto value = [](const std::vector<std::string>& argv, const std::string& flag) {
+    const auto it = std::find(argv.begin(), argv.end(), flag);
+    return it == argv.end() || it + 1 == argv.end() ? std::string("-") : *(it + 1);
+  };
+  for (int i = 0; i < 5; ++i) {
+    const auto argv = ev.player_command(reqs[0], i, 7001, "/m/policy.json");
+    EXPECT_EQ(value(argv, "--join-after"), i == 0 ? "-" : "/m/join." + std::to_string(i)) << i;
+    EXPECT_EQ(value(argv, "--signal-join"),
+              i == 4 ? "-" : "/m/join." + std::to_string(i + 1) + ":" + std::to_string(gaps[static_cast<std::size_t>(i)]))
+        << i;
+  }
+  o.join_cycles = 0;  // no chain: every player as soon as the previous one is in
+  const auto plain = ProcessEvaluator(o, quiet()).player_command(reqs[0], 2, 7001, "/m/policy.json");
+  EXPECT_EQ(value(plain, "--join-after"), "-");
+  o.kickoff = Kickoff::kHeld;  // held, the trainer releases the gaps' cycles itself
+  o.minisim_flags = true;
+  o.join_cycles = keepaway::kSeededJoinGaps;
+  const auto held = ProcessEvaluator(o, quiet()).player_command(reqs[0], 2, 7001, "/m/policy.json");
+  EXPECT_EQ(value(held, "--join-after"), "-");
 }
 
 TEST_F(ProcessEvaluatorTest, KickoffNamesRoundTrip) {

@@ -10,6 +10,7 @@
 #include <CLI/CLI.hpp>
 #include <spdlog/spdlog.h>
 
+#include "keepaway_agent/join_gaps.hpp"
 #include "keepaway_agent/policy.hpp"
 #include "trainer/inprocess/in_process_match.hpp"
 #include "trainer/match_seeds.hpp"
@@ -76,7 +77,7 @@ int main(int argc, char** argv) {
   std::string policies = "hold,random,hand";
   int episodes = 1000;
   int per_match = 50;
-  int join_cycles = 1;
+  std::string join_text = "seeded";
   std::uint64_t seed = 1;
   int jobs = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
   int keepers = 3, takers = 2;
@@ -91,12 +92,11 @@ int main(int argc, char** argv) {
   app.add_option("--episodes-per-match", per_match, "episodes of one match (matches run in parallel)")
       ->capture_default_str()
       ->check(CLI::Range(1, 10000000));
-  app.add_option("--join-cycles", join_cycles, "server cycles run after each player joins, so the players' vision "
-                                             "timers start at different cycles as when processes join a running "
-                                             "server (the figures then compare with scripts/benchmark_policies.sh); "
-                                             "0: all join before the first cycle (--kickoff held)")
-      ->capture_default_str()
-      ->check(CLI::Range(0, 1000));
+  app.add_option("--join-cycles", join_text, "cycles between one player's join and the next's, so the players' vision "
+                                           "timers start at different cycles as when processes join a running server: "
+                                           "seeded (each match draws its gaps from its seed, as "
+                                           "scripts/benchmark_policies.sh does) or a number 0..1000 for every gap")
+      ->capture_default_str();
   app.add_option("--seed", seed, "seed of the matches (the same seed gives the same episodes)")->capture_default_str();
   app.add_option("--jobs", jobs, "matches in parallel (threads)")->capture_default_str()->check(CLI::Range(1, 256));
   app.add_option("--keepers", keepers, "keepers (n)")->capture_default_str()->check(CLI::Range(2, 11));
@@ -107,6 +107,13 @@ int main(int argc, char** argv) {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
     return app.exit(e) == 0 ? 0 : 2;
+  }
+  int join_cycles = 0;
+  try {
+    join_cycles = keepaway::parse_join_cycles(join_text);
+  } catch (const std::invalid_argument& e) {
+    std::cerr << "evaluate_policy: " << e.what() << "\n";
+    return 2;
   }
   spdlog::set_level(spdlog::level::warn);
   const std::vector<std::string> specs = split_commas(policies);

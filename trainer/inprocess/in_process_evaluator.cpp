@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <stdexcept>
 
+#include "keepaway_agent/join_gaps.hpp"
 #include "keepaway_agent/policy.hpp"
 #include "trainer/inprocess/in_process_match.hpp"
 #include "trainer/parallel_requests.hpp"
@@ -17,9 +18,7 @@ InProcessEvaluator::InProcessEvaluator(InProcessEvaluatorOptions options, std::s
     throw std::invalid_argument("--jobs " + std::to_string(options_.jobs) + " is out of range (allowed: 1..256)");
   }
   if (!(options_.cycle_s > 0.0)) throw std::invalid_argument("cycle_s must be > 0");
-  if (options_.join_cycles < 0 || options_.join_cycles > 1000) {
-    throw std::invalid_argument("--join-cycles " + std::to_string(options_.join_cycles) + " is out of range (allowed: 0..1000)");
-  }
+  (void)keepaway::parse_join_cycles(keepaway::join_cycles_name(options_.join_cycles));  // throws when out of range
   MatchSetup probe;
   probe.keepers = options_.layout.keepers;
   probe.takers = options_.layout.takers;
@@ -28,9 +27,10 @@ InProcessEvaluator::InProcessEvaluator(InProcessEvaluatorOptions options, std::s
 }
 
 EvalResult InProcessEvaluator::evaluate_one(const EvalRequest& request) const {
-  if (request.genome == nullptr || request.episodes < 1) throw EvaluationError("bad evaluation request " + request.label);
+  if ((request.genome == nullptr && request.keeper_policy.empty()) || request.episodes < 1) {
+    throw EvaluationError("bad evaluation request " + request.label);
+  }
   try {
-    const auto file = std::make_shared<const keepaway::PolicyFile>(genome_to_policy(options_.layout, *request.genome));
     MatchOptions mo;
     mo.paired_episodes = options_.paired_episodes;
     mo.join_cycles = options_.join_cycles;
@@ -38,9 +38,18 @@ EvalResult InProcessEvaluator::evaluate_one(const EvalRequest& request) const {
     mo.setup.takers = options_.layout.takers;
     mo.setup.seed = request.seed;
     mo.setup.server_args = options_.server_args;
-    mo.keeper_policy = [file, label = request.label](int unum) {
-      return std::unique_ptr<keepaway::Policy>(std::make_unique<keepaway::NeuralPolicy>(*file, unum, "nn:" + label));
-    };
+    if (!request.keeper_policy.empty()) {
+      const int keepers = options_.layout.keepers, takers = options_.layout.takers;
+      (void)keepaway::make_policy(request.keeper_policy, keepers, takers, 1);  // a bad spec fails here, once
+      mo.keeper_policy = [spec = request.keeper_policy, keepers, takers](int unum) {
+        return keepaway::make_policy(spec, keepers, takers, unum);
+      };
+    } else {
+      const auto file = std::make_shared<const keepaway::PolicyFile>(genome_to_policy(options_.layout, *request.genome));
+      mo.keeper_policy = [file, label = request.label](int unum) {
+        return std::unique_ptr<keepaway::Policy>(std::make_unique<keepaway::NeuralPolicy>(*file, unum, "nn:" + label));
+      };
+    }
     return EvalResult{play_episode_durations_s(std::move(mo), request.episodes, options_.cycle_s)};
   } catch (const EvaluationError&) {
     throw;

@@ -20,7 +20,7 @@ struct InProcessEvaluatorOptions {
   std::vector<std::string> server_args;  ///< extra server::name=value tokens, after the classic set-up
   double cycle_s = 0.1;                  ///< duration of one simulator cycle, s
   bool paired_episodes = false;          ///< MatchOptions::paired_episodes for every match
-  int join_cycles = 0;                   ///< MatchOptions::join_cycles for every match (0..1000)
+  int join_cycles = 0;                   ///< MatchOptions::join_cycles for every match (0..1000 or kSeededJoinGaps)
 };
 
 /// Plays each request as one InProcessMatch seeded with request.seed; keepers use the genome's network (no

@@ -8,6 +8,8 @@
 #include <fstream>
 #include <stdexcept>
 
+#include "keepaway_agent/join_gaps.hpp"
+
 namespace trainer::inprocess {
 namespace {
 
@@ -122,11 +124,13 @@ void InProcessMatch::connect_all() {
     server_->poll(now_ms_);
   }
   // Players in order (keepers first: the first team joins the left side), each handshake completed before the next.
+  const std::vector<int> gaps =
+      keepaway::match_join_gaps(options_.join_cycles, options_.setup.seed, static_cast<int>(agents_.size()));
   for (std::size_t i = 0; i < agents_.size(); ++i) {
     server_->receive(ClientKind::kPlayer, static_cast<ClientId>(i + 1), agents_[i]->init_command(), now_ms_);
     pump();
     if (!agents_[i]->initialised()) throw std::runtime_error("in-process match: player " + std::to_string(i + 1) + " was refused");
-    for (int c = 0; c < options_.join_cycles; ++c) {
+    for (int c = 0; c < gaps[i]; ++c) {
       if (held) trainer("(done)");
       // Before the clock starts the server paces its cycles (rcssserver's 50 ms per think): wait as it asks.
       const auto before = server_->stats().cycles;

@@ -40,7 +40,9 @@ struct MatchOptions {
   KeeperPolicyFactory keeper_policy;        ///< null: the hand-coded policy
   long max_cycles = 0;                      ///< safety cap on server steps (0: 20000 + 5000 per episode)
   std::string kwy_path;                     ///< also write the .kwy log here (empty: none)
-  int join_cycles = 0;                      ///< server cycles run after each player joins, before the next (0: none)
+  /// Server cycles run after each player joins, before the next (0: none); keepaway::kSeededJoinGaps: 1-3 each,
+  /// drawn from the match seed (keepaway::join_gaps), so matches cover the arrangements of vision timers.
+  int join_cycles = 0;
   bool paired_episodes = false;             ///< reseed the server at every episode from the match seed (see minisim)
   std::shared_ptr<spdlog::logger> logger;   ///< server and agent logs (null: silent)
 };

@@ -60,10 +60,13 @@ class TrainerCli : public ::testing::Test {
   void TearDown() override {
     if (!HasFailure()) fs::remove_all(root_);
   }
-  /// Runs the trainer to completion with `args`; returns its exit status; output in root_/NAME.out.
+  /// Runs the trainer to completion with `args`; returns its exit status; output in root_/NAME.out. A new run
+  /// gets --final-episodes 0 unless it asks for a final benchmark (which the tests that check it do).
   int run(const std::vector<std::string>& args, const std::string& name = "trainer") {
     std::vector<std::string> argv{kTrainer};
     argv.insert(argv.end(), args.begin(), args.end());
+    const auto has = [&](const char* flag) { return std::find(args.begin(), args.end(), flag) != args.end(); };
+    if (has("--out") && !has("--final-episodes")) argv.insert(argv.end(), {"--final-episodes", "0"});
     ChildProcess p(argv, root_ / (name + ".out"), root_);
     p.wait_for(std::chrono::seconds(120));
     return p.stop();
@@ -95,8 +98,9 @@ TEST_F(TrainerCli, HelpAndUsageErrors) {
   EXPECT_NE(output().find("allowed: held, trainer, server"), std::string::npos) << output();
   EXPECT_EQ(run({"--out", (root_ / "x").string(), "--evaluator", "process", "--rcssserver", "--kickoff", "held"}), 2);
   EXPECT_NE(output().find("--kickoff held needs minisim"), std::string::npos) << output();
-  EXPECT_EQ(run({"--out", (root_ / "x").string(), "--evaluator", "process", "--join-cycles", "2"}), 2);
-  EXPECT_NE(output().find("--join-cycles applies to --evaluator inprocess only"), std::string::npos) << output();
+  EXPECT_EQ(run({"--out", (root_ / "x").string(), "--evaluator", "process", "--join-cycles", "many"}), 2);
+  EXPECT_NE(output().find("--join-cycles: 'many' is neither 'seeded' nor a number of cycles 0..1000"), std::string::npos)
+      << output();
   EXPECT_EQ(run({"--out", (root_ / "x").string(), "--mutation-distribution", "uniform"}), 2);
   EXPECT_NE(output().find("allowed: gaussian, cauchy"), std::string::npos) << output();
   EXPECT_FALSE(fs::exists(root_ / "x"));
@@ -163,11 +167,23 @@ TEST_F(TrainerCli, EndToEndOnMinisim) {
   const fs::path out = root_ / "run";
   ASSERT_EQ(run({"--out", out.string(), "--evaluator", "process", "--seed", "4", "--population", "6", "--generations", "2", "--nb", "2",
                  "--nd", "1", "--na", "2", "--best-list", "2", "--jobs", "2", "--match-timeout", "60",
-                 "--plot-script", KA_PLOT_SCRIPT}),
+                 "--final-episodes", "10", "--final-matches", "2", "--final-rcssserver", "", "--plot-script", KA_PLOT_SCRIPT}),
             0)
       << output();
   const auto result = nlohmann::json::parse(slurp(out / "result.json"));
   EXPECT_GT(result.at("best_fitness").get<double>(), 0.0);
+  // The final benchmark: the result and hand-coded on fresh in-process minisim matches, with CIs.
+  const auto& bench = result.at("benchmark");
+  ASSERT_EQ(bench.size(), 1u) << bench.dump();
+  EXPECT_EQ(bench[0].at("server"), "minisim");
+  for (const char* side : {"evolved", "hand"}) {
+    EXPECT_EQ(bench[0].at(side).at("episodes").get<int>(), 10) << side;
+    EXPECT_GT(bench[0].at(side).at("mean_s").get<double>(), 0.5) << side;
+    EXPECT_GT(bench[0].at(side).at("ci95_s").get<double>(), 0.0) << side;
+  }
+  EXPECT_NEAR(bench[0].at("gain").get<double>(),
+              bench[0].at("evolved").at("mean_s").get<double>() / bench[0].at("hand").at("mean_s").get<double>(), 1e-9);
+  EXPECT_NE(output().find("final benchmark on minisim: evolved"), std::string::npos) << output();
   EXPECT_GE(result.at("episodes").get<int>(), 6 * 2 + 2 * 6 * 1 + 2 * 2);  // pre + generations + post (+ re-checks)
   EXPECT_NO_THROW(keepaway::load_policy_file(out / "best_policy.json"));
   EXPECT_NE(slurp(out / "checkpoint.json").find("\"held\""), std::string::npos);  // minisim's default kick-off
@@ -184,7 +200,8 @@ TEST_F(TrainerCli, ShortRunOnRcssserverCheckpointsAndResumes) {
   const fs::path out = root_ / "run";
   ASSERT_EQ(run({"--out", out.string(), "--evaluator", "process", "--rcssserver", "--server-cmd", rcss, "--seed", "5",
                  "--population", "4", "--generations", "2", "--nb", "2", "--nd", "1", "--na", "2", "--best-list", "2",
-                 "--jobs", "2", "--match-timeout", "60", "--stop-after-generation", "1", "--plot-script", KA_PLOT_SCRIPT},
+                 "--jobs", "2", "--match-timeout", "60", "--stop-after-generation", "1", "--final-episodes", "6",
+                 "--final-matches", "1", "--final-rcssserver", rcss, "--plot-script", KA_PLOT_SCRIPT},
                 "part"),
             0)
       << output("part");
@@ -197,6 +214,11 @@ TEST_F(TrainerCli, ShortRunOnRcssserverCheckpointsAndResumes) {
   const std::string csv = slurp(out / "generations.csv");
   EXPECT_EQ(std::count(csv.begin(), csv.end(), '\n'), 1 + 3) << csv;  // header, generations 0..2
   EXPECT_NE(slurp(out / "checkpoint.json").find("\"trainer\""), std::string::npos);  // rcssserver's kick-off
+  const auto& bench = result.at("benchmark");  // kept through the resume, on both servers
+  ASSERT_EQ(bench.size(), 2u) << bench.dump();
+  EXPECT_EQ(bench[1].at("server"), "rcssserver");
+  EXPECT_FALSE(bench[1].contains("error")) << bench.dump();
+  EXPECT_EQ(bench[1].at("hand").at("episodes").get<int>(), 6) << bench.dump();
 #endif
 }
 

@@ -1,6 +1,8 @@
 // Tests of InProcessEvaluator: sizes, determinism across job counts and batch order, staggered joins, option checks.
 #include <gtest/gtest.h>
 
+#include "keepaway_agent/join_gaps.hpp"
+
 #include <random>
 
 #include "trainer/inprocess/in_process_evaluator.hpp"
@@ -66,8 +68,32 @@ TEST(InProcessEvaluator, StaggeredJoinsAreDeterministicAndChangeTheEpisodes) {
   EXPECT_EQ(a[0].durations_s, b[0].durations_s);
   // The players' vision timers start at other cycles, so they see at other times and the episodes differ.
   EXPECT_NE(a[0].durations_s, held[0].durations_s);
-  staggered.join_cycles = -1;
+  staggered.join_cycles = -2;
   EXPECT_THROW(InProcessEvaluator(staggered, nullptr), std::invalid_argument);
+  staggered.join_cycles = 1001;
+  EXPECT_THROW(InProcessEvaluator(staggered, nullptr), std::invalid_argument);
+}
+
+TEST(InProcessEvaluator, SeededJoinGapsRepeatPerSeedAndVaryBetweenMatches) {
+  const GenomeLayout layout;
+  const Genome g = genome(3, layout);
+  InProcessEvaluatorOptions seeded = opts(1);
+  seeded.join_cycles = keepaway::kSeededJoinGaps;
+  // Two match seeds whose gaps differ, and one whose gaps are those of a fixed setting.
+  std::uint64_t s1 = 10, s2 = 11;
+  while (keepaway::join_gaps(s2, 5) == keepaway::join_gaps(s1, 5)) ++s2;
+  const std::vector<EvalRequest> reqs = {{&g, 4, s1, "a"}, {&g, 4, s2, "b"}};
+  const auto a = InProcessEvaluator(seeded, nullptr).evaluate(reqs);
+  const auto b = InProcessEvaluator(seeded, nullptr).evaluate(reqs);
+  EXPECT_EQ(a[0].durations_s, b[0].durations_s);
+  EXPECT_EQ(a[1].durations_s, b[1].durations_s);
+  std::uint64_t ones = 1;
+  while (keepaway::join_gaps(ones, 5) != std::vector<int>(5, 1)) ++ones;
+  InProcessEvaluatorOptions fixed = opts(1);
+  fixed.join_cycles = 1;
+  const std::vector<EvalRequest> one = {{&g, 4, ones, "c"}};
+  EXPECT_EQ(InProcessEvaluator(seeded, nullptr).evaluate(one)[0].durations_s,
+            InProcessEvaluator(fixed, nullptr).evaluate(one)[0].durations_s);
 }
 
 }  // namespace
