@@ -19,7 +19,10 @@ add_subdirectory(integration)
 # The report of scripts/compare_servers.sh on synthetic episode logs (no server); needs Debian's python3-scipy etc. (setup.sh).
 add_test(NAME compare_servers_report_test
          COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/scripts/test_compare_servers_report.py)
-set_tests_properties(compare_servers_report_test PROPERTIES TIMEOUT 120)
+set_tests_properties(compare_servers_report_test PROPERTIES TIMEOUT 120 SKIP_RETURN_CODE 77)
+# scripts/compare_runs on synthetic run directories; needs Debian's python3-numpy and python3-matplotlib.
+add_test(NAME compare_runs_test COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/scripts/test_compare_runs.py)
+set_tests_properties(compare_runs_test PROPERTIES TIMEOUT 120 SKIP_RETURN_CODE 77)
 if(KA_BUILD_BENCHMARKS)
   find_package(benchmark REQUIRED)
   add_subdirectory(bench)

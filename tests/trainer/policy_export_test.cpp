@@ -55,6 +55,26 @@ TEST(PolicyExport, BiasesAndHiddenLayersRoundTripThroughAFile) {
   EXPECT_DOUBLE_EQ(loaded.block_for(1)->layers.at(0).biases.at(0), 52 / 1000.0);  // after 13 x 4 weights
 }
 
+TEST(PolicyExport, GeneCountsAreThoseOfTheFormatTable) {
+  GenomeLayout layout;  // policies/FORMAT.md, "The trainer's chromosome"
+  EXPECT_EQ(layout.gene_count(), 117u);
+  layout.biases = true;
+  EXPECT_EQ(layout.gene_count(), 126u);
+  layout.biases = false;
+  layout.hidden_sizes = {8};
+  EXPECT_EQ(layout.gene_count(), 384u);
+  layout.biases = true;
+  EXPECT_EQ(layout.gene_count(), 417u);
+  layout.shared = true;
+  EXPECT_EQ(layout.gene_count(), 139u);
+  // Keeper 1's output layer: hidden weights and biases first, then the output weights, row = action.
+  const Genome g = numbered(139);
+  const keepaway::PolicyFile p = genome_to_policy(layout, g);
+  const auto& out = p.block_for(2)->layers.at(1);
+  EXPECT_DOUBLE_EQ(out.weights.at(0), (13 * 8 + 8) / 1000.0);
+  EXPECT_DOUBLE_EQ(out.biases.at(2), 138 / 1000.0);
+}
+
 TEST(PolicyExport, ASharedNetworkIsOneBlockOfGenesThatEveryKeeperUses) {
   GenomeLayout layout;
   layout.biases = true;

@@ -130,7 +130,8 @@ void InProcessMatch::connect_all() {
     server_->receive(ClientKind::kPlayer, static_cast<ClientId>(i + 1), agents_[i]->init_command(), now_ms_);
     pump();
     if (!agents_[i]->initialised()) throw std::runtime_error("in-process match: player " + std::to_string(i + 1) + " was refused");
-    for (int c = 0; c < gaps[i]; ++c) {
+    // The gap before the next player; after the last one play starts (as the process evaluator and the UDP chain do).
+    for (int c = 0; i + 1 < agents_.size() && c < gaps[i]; ++c) {
       if (held) trainer("(done)");
       // Before the clock starts the server paces its cycles (rcssserver's 50 ms per think): wait as it asks.
       const auto before = server_->stats().cycles;

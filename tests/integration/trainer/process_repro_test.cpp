@@ -7,6 +7,7 @@
 #include <string>
 #include <vector>
 
+#include "keepaway_agent/join_gaps.hpp"
 #include "tests/support/process_support.hpp"
 #include "trainer/inprocess/in_process_evaluator.hpp"
 #include "trainer/policy_export.hpp"
@@ -59,6 +60,28 @@ TEST(ProcessEvaluatorRepro, HeldClockGivesTheInProcessDurationsOnEveryRun) {
     EXPECT_EQ(b[i].durations_s, a[i].durations_s) << "seed " << requests[i].seed << ": two process runs";
   }
   EXPECT_NE(c[0].durations_s, c[1].durations_s);  // the seed matters, so equal results are not a coincidence
+}
+
+// Seeded join gaps: held, the trainer releases each player's gap of cycles as the in-process match runs them.
+TEST(ProcessEvaluatorRepro, SeededJoinGapsGiveTheInProcessDurations) {
+  const GenomeLayout layout;
+  std::mt19937_64 rng(2);
+  const Genome genome = random_genome(layout.gene_count(), GeneBounds{}, rng);
+  const std::vector<EvalRequest> requests = {{&genome, 6, 21, "s21"}, {&genome, 6, 22, "s22"}};
+  ka::test::TempDir work("ka_process_repro");
+  ProcessEvaluatorOptions options = minisim_options(work.path(), layout);
+  options.join_cycles = keepaway::kSeededJoinGaps;
+  const auto a = ProcessEvaluator(options, quiet()).evaluate(requests);
+  inprocess::InProcessEvaluatorOptions io;
+  io.layout = layout;
+  io.join_cycles = keepaway::kSeededJoinGaps;
+  const auto c = inprocess::InProcessEvaluator(io, nullptr).evaluate(requests);
+  io.join_cycles = 0;
+  const auto together = inprocess::InProcessEvaluator(io, nullptr).evaluate(requests);
+  for (std::size_t i = 0; i < requests.size(); ++i) {
+    EXPECT_EQ(a[i].durations_s, c[i].durations_s) << "seed " << requests[i].seed << ": process vs in-process";
+  }
+  EXPECT_NE(c[0].durations_s, together[0].durations_s);  // the gaps were run, not skipped
 }
 
 TEST(ProcessEvaluatorRepro, HeldClockNeedsMinisim) {
