@@ -2,11 +2,7 @@
 #include "keepaway_agent/keeper.hpp"
 
 #include <algorithm>
-#include <cmath>
-#include <cstdlib>
 #include <limits>
-
-#include "rcss_client/world/physics.hpp"
 
 #include "rcss_client/skills/skills.hpp"
 
@@ -21,8 +17,8 @@ constexpr int kMaxPassKicks = 3;
 constexpr double kOpenStop_m = 1.5;
 constexpr double kOpenTurn_deg = 7.0;
 constexpr double kTeammateSpeed = 1.0;  // m/cycle assumed for teammates' interception
-constexpr double kBackUp_m = 6.0;
-constexpr double kOpenHysteresis = 1.3;  // a new get-open point must be this much less congested       // keepers back up (negative dash) to points this close behind
+constexpr double kBackUp_m = 6.0;         // keepers back up (negative dash) to points this close behind
+constexpr double kOpenHysteresis = 1.3;  // a new get-open point must be this much less congested
 
 Vec2 region_half(const WorldModel& wm) {
   const Region r = region_from(wm);
@@ -108,27 +104,6 @@ BodyCommand Keeper::with_ball(const WorldModel& wm, std::mt19937_64& rng) {
     pass_to_unum_ = 0;
     return k;
   }
-  if (const char* e = std::getenv("KA_EXP_PASS"); e && std::string(e) == "classic") {
-    const auto& sp = wm.server_params();
-    const Vec2 target = positions_.keepers[static_cast<std::size_t>(features_.keeper_order[static_cast<std::size_t>(action)])];
-    const Vec2 d = target - wm.ball().pos;
-    const auto shot = rcss::client::physics::ball_first_speed_for(d.norm(), kPassEndSpeed, sp.ball_decay, sp.ball_speed_max);
-    const Vec2 accel = Vec2::polar_deg(shot.first_speed, d.dir_deg()) - wm.ball().vel;
-    const Vec2 rel = wm.ball().pos - wm.self().pos;
-    const double rate = rcss::client::physics::kick_effective_rate(
-        sp, wm.self_type(), rel.norm(), rcss::protocol::angle_diff_deg(rel.dir_deg(), wm.self().body_deg));
-    const double need = rate > 1e-9 ? accel.norm() / rate : 1e9;
-    double close_to_opp = 1e9;
-    for (const Vec2& o : opp_pos) close_to_opp = std::min(close_to_opp, o.dist(wm.ball().pos));
-    if (need <= 1.05 * sp.maxpower || (close_to_opp < 2.0 && need <= 1.3 * sp.maxpower)) {
-      pass_to_unum_ = 0;
-      return k;
-    }
-    // kickBallCloseToBody(0): the ball just in front of the body for a full-rate kick next cycle.
-    const Vec2 me = wm.self().pos + wm.self().vel;
-    const double dist = wm.self_type().player_size + sp.ball_size + 0.16 * wm.self_type().kickable_margin;
-    return skills::kick_to_velocity(wm, me + Vec2::polar_deg(dist, wm.self().body_deg) - wm.ball().pos);
-  }
   // One kick cannot do it: stop the ball first (a kick against a moving ball's noisy velocity aims badly), pass next.
   return skills::kick_to_velocity(wm, wm.self().vel);
 }
@@ -146,8 +121,7 @@ BodyCommand Keeper::without_ball(const WorldModel& wm) {
       break;
     }
   }
-  const double back_up = std::getenv("KA_EXP_NOBACK") ? 0.0 : kBackUp_m;
-  if (fastest) return skills::intercept(wm, back_up);
+  if (fastest) return skills::intercept(wm, kBackUp_m);
   // Get open: the pass would come from where the ball is.
   std::vector<Vec2> others = positions(mates);
   const auto opp = positions(opponents);
@@ -161,10 +135,10 @@ BodyCommand Keeper::without_ball(const WorldModel& wm) {
       for (const Vec2& o : others) c += 1.0 / std::max(p.dist(o), 0.1);
       return c;
     };
-    if (!std::getenv("KA_EXP_NOHYST") && congestion(*open_target_) <= kOpenHysteresis * congestion(target)) target = *open_target_;
+    if (congestion(*open_target_) <= kOpenHysteresis * congestion(target)) target = *open_target_;
   }
   open_target_ = target;
-  BodyCommand c = skills::go_to_point(wm, target, kOpenStop_m, kOpenTurn_deg, back_up);
+  BodyCommand c = skills::go_to_point(wm, target, kOpenStop_m, kOpenTurn_deg, kBackUp_m);
   if (c.kind == BodyCommand::Kind::kNone) c = skills::turn_to_point(wm, wm.ball().pos, kOpenTurn_deg);
   return c;
 }
