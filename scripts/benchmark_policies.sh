@@ -98,9 +98,14 @@ run_match() {
   pids=("$server")
   local names=(keeper1 keeper2 keeper3 taker1 taker2)
   # The join chain: player j joins once player j-1 has had gaps[j-1] thinks (keepers first, in number order).
-  local gaps; read -r -a gaps <<<"$(ka_join_gaps "$seed" "$match" 4)"
+  local gaps; read -r -a gaps <<<"$(ka_join_gaps "$bin" "$seed" 4)"
   printf '%s\t%s\t%s\n' "$tag" "$match" "${gaps[*]}" >>"$out/joins.tsv"
-  sleep 0.5
+  # Players whose init finds no server give up after 3 s: start them once the server listens.
+  if ! ka_wait_udp_port "$port" 20; then
+    echo "benchmark_policies: the server ($server_name) did not bind UDP port $port within 20 s; its log, $work/server.log:" >&2
+    tail -20 "$work/server.log" >&2
+    exit 1
+  fi
   local j chain
   for j in 0 1 2 3 4; do
     chain=()

@@ -1,5 +1,5 @@
 # Shared shell functions for scripts that run keepaway matches: free ports, the classic set-up, process clean-up.
-# Source it; it defines ka_free_port, ka_classic_server_args, ka_rcssserver_env and ka_join_gaps.
+# Source it; it defines ka_free_port, ka_classic_server_args, ka_rcssserver_env, ka_join_gaps and ka_wait_udp_port.
 
 # Prints a UDP port P such that P, P+1 and P+2 are free on 127.0.0.1.
 ka_free_port() {
@@ -37,14 +37,20 @@ ka_rcssserver_env() {
   echo "HOME=$1 RCSS_CONF_DIR=$1"
 }
 
-# Prints $3 join gaps (thinks between one player's join and the next's, each 1, 2 or 3) for match seed $1 and match
-# $2, the same on every server: with the server's see ticks repeating every 3 cycles, the gaps mod 3 are what sets
-# how the players' see timers fall against each other (see keepaway_player --join-after and --signal-join).
+# Prints $3 join gaps (thinks between one player's join and the next's, each 1, 2 or 3) of match seed $2, as every
+# evaluator draws them (keepaway::join_gaps, through $1/keepaway_player --print-join-gaps): with the server's see
+# ticks repeating every 3 cycles, the gaps mod 3 set how the players' see timers fall against each other (see
+# keepaway_player --join-after and --signal-join).
 ka_join_gaps() {
-  local x=$(( ($1 * 1000003 + $2 * 7919 + 12345) & 0x7fffffff )) i out=()
-  for ((i = 0; i < $3; i++)); do
-    x=$(( (x * 1103515245 + 12345) & 0x7fffffff ))
-    out+=($(( (x >> 16) % 3 + 1 )))
+  "$1/keepaway_player" --print-join-gaps "$2" "$3"
+}
+
+# Waits until UDP port $1 is bound on this machine (a server that has started), at most $2 seconds; fails after.
+ka_wait_udp_port() {
+  local i
+  for ((i = 0; i < $2 * 20; i++)); do
+    if ss -Hlun "sport = :$1" 2>/dev/null | grep -q .; then return 0; fi
+    sleep 0.05
   done
-  echo "${out[*]}"
+  return 1
 }

@@ -2,7 +2,7 @@
 # Records our agents (3 hand keepers, 2 takers) on rcssserver 15.0.1 or minisim: the game log, every player's debug
 # log, and keeper 1's and taker 1's datagrams (all five players' with --trace-all) as "< CYCLE TEXT" / "> CYCLE TEXT",
 # all cut at game time --cycles.
-# The players join in a chain with --gaps (thinks between joins; default: ka_join_gaps of the seed), so a recording on
+# The players join in a chain with --gaps (thinks between joins; default: the seed's keepaway::join_gaps), so a recording on
 # either server with the same gaps has the same see arrangement.
 # Usage: scripts/dev/record_our_agents.sh --out DIR [--server rcssserver|minisim] [--offset MS] [--cycles N]
 #        [--seed S] [--gaps "G1 G2 G3 G4"] [--bin DIR] [--trace-all]   (rcssserver: RCSSSERVER=/path/to/rcssserver)
@@ -31,7 +31,7 @@ rm -f "$out"/raw/join.*  # a chain left by an earlier recording would start ever
 out=$(cd "$out" && pwd)
 raw=$out/raw
 source scripts/lib_match.sh
-[ -n "$gaps" ] || gaps=$(ka_join_gaps "$seed" 1 4)
+[ -n "$gaps" ] || gaps=$(ka_join_gaps "$bin" "$seed" 4)
 read -r -a gap <<<"$gaps"
 ((${#gap[@]} == 4)) || { echo "record_our_agents: --gaps wants 4 numbers of thinks, got '$gaps'" >&2; exit 2; }
 
@@ -53,7 +53,7 @@ else
 fi
 srv=$!
 pids+=("$srv")
-sleep 0.3
+ka_wait_udp_port "$port" 20 || { echo "record_our_agents: the server did not bind UDP port $port within 20 s (see $raw/server.log)" >&2; exit 1; }
 joined=0
 player() {  # role team name level seed: the next link of the join chain
   local chain=()
