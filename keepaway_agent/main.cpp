@@ -44,7 +44,8 @@ int main(int argc, char** argv) {
   app.add_option("--log-level", level, "trace, debug, info, warn, error or off")
       ->check(CLI::IsMember({"trace", "debug", "info", "warn", "error", "off"}));
   app.add_option("--version", version, "protocol version")->check(CLI::Range(15, 19));
-  app.add_option("--max-cycles", max_cycles, "stop after this many cycles (-1: until the server goes away)");
+  app.add_option("--max-cycles", max_cycles, "stop after this many cycles (-1: until the server goes away)")
+      ->check(CLI::Range(-1L, 1000000000L));
   app.add_option("--server-timeout-ms", silence_ms, "silence after which the server counts as gone")->check(CLI::Range(100, 600000));
   app.add_flag("--no-say", no_say, "do not share the ball and own position with (say ...)");
   app.add_option("--join-after", join_after,

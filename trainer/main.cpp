@@ -160,7 +160,9 @@ int main(int argc, char** argv) {
                  "rcssserver program for the final benchmark (default: $RCSSSERVER when set; empty: minisim only)");
   app.add_option("--plot-script", plot_script, "learning-curve script (empty: none)")->capture_default_str();
   app.add_option("--stop-after-generation", stop_after, "exit after checkpointing this generation (then --resume)");
-  app.add_option("--log-level", log_level, "trace, debug, info, warn, error")->capture_default_str();
+  app.add_option("--log-level", log_level, "trace, debug, info, warn, error or off")
+      ->capture_default_str()
+      ->check(CLI::IsMember({"trace", "debug", "info", "warn", "error", "off"}));
 
   try {
     app.parse(argc, argv);

@@ -4,4 +4,8 @@ if(TARGET minisim AND TARGET keepaway_player)
     SOURCES ${CMAKE_CURRENT_LIST_DIR}/keepaway/match_test.cpp
     LIBS ka_options)
   add_dependencies(keepaway_integration_test minisim keepaway_player)
+  ka_add_test(keepaway_player_cli_test
+    SOURCES ${CMAKE_CURRENT_LIST_DIR}/keepaway/player_cli_test.cpp
+    LIBS ka_options keepaway)
+  add_dependencies(keepaway_player_cli_test keepaway_player)
 endif()
