@@ -74,10 +74,10 @@ player taker takers taker2 "$others" $((seed * 10 + 7))
 players=("${pids[@]:1}")
 # Past game time $cycles + 20 the players are paused, so that the server waits for their (done) instead of writing the
 # game log, and only then is the server stopped: stopped while it writes a show, rcssserver leaves that line cut short.
-deadline=$((SECONDS + 120))
+deadline=$((SECONDS + 120 + cycles / 10))  # slow when the cores are shared: 10 cycles/s
 until grep -q "\] belief $((cycles + 20)) " "$raw/keeper1.log" 2>/dev/null; do
   kill -0 "$srv" 2>/dev/null || { echo "record_our_agents: the server died; see $raw/server.log" >&2; exit 1; }
-  ((SECONDS < deadline)) || { echo "record_our_agents: keeper 1 did not reach game time $((cycles + 20)) in 120 s" >&2; exit 1; }
+  ((SECONDS < deadline)) || { echo "record_our_agents: keeper 1 did not reach game time $((cycles + 20)) in $((120 + cycles / 10)) s" >&2; exit 1; }
   sleep 0.02
 done
 for p in "${players[@]}"; do kill -STOP "$p" 2>/dev/null || true; done
