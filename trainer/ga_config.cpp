@@ -33,6 +33,8 @@ void GaConfig::validate() const {
   require(elite >= 0 && elite <= best_list_size && elite < population, "elite", elite,
           "0..best-list and below population");
   require(std::isfinite(init_sigma) && init_sigma > 0.0, "init-sigma", init_sigma, "> 0");
+  require(episodes_per_match >= 0 && episodes_per_match <= 1000000, "episodes-per-match", episodes_per_match,
+          "0..1000000 (0: one match per evaluation)");
   require(init_genes.empty() || init_genes.size() == layout.gene_count(), "init-policy", init_genes.size(),
           "a network of the trainer's layout (genes)");
   for (const double g : init_genes) require(g >= bounds.lo && g <= bounds.hi, "init-policy", g, "genes within the gene bounds");
@@ -60,6 +62,7 @@ nlohmann::json to_json(const GaConfig& c) {
                         {"init-genes", c.init_genes},
                         {"init-sigma", c.init_sigma},
                         {"common-seeds", c.common_seeds},
+                        {"episodes-per-match", c.episodes_per_match},
                         {"roulette-window", c.roulette_window},
                         {"gene-min", c.bounds.lo},
                         {"gene-max", c.bounds.hi},
@@ -91,6 +94,7 @@ GaConfig ga_config_from_json(const nlohmann::json& j, GaConfig c) {
       else if (key == "init-genes") c.init_genes = value.get<std::vector<double>>();
       else if (key == "init-sigma") c.init_sigma = value.get<double>();
       else if (key == "common-seeds") c.common_seeds = value.get<bool>();
+      else if (key == "episodes-per-match") c.episodes_per_match = value.get<int>();
       else if (key == "roulette-window") c.roulette_window = value.get<bool>();
       else if (key == "gene-min") c.bounds.lo = value.get<double>();
       else if (key == "gene-max") c.bounds.hi = value.get<double>();

@@ -36,6 +36,11 @@ struct GaConfig {
   /// An extension: every evaluation of one batch (a generation, a re-measurement) uses the same seed, and the
   /// in-process evaluator pairs episodes, so chromosomes are compared on the same episodes (--common-seeds)
   bool common_seeds = false;
+  /// An extension: an evaluation of N episodes is played as matches of at most this many episodes, each with its own
+  /// seed (so its own join gaps, the arrangement of vision timers that sets much of a match's mean); 0: one match
+  /// per evaluation, as before (--episodes-per-match). With common_seeds every chromosome of a batch gets the same
+  /// matches.
+  int episodes_per_match = 0;
   /// Roulette weights: true = fitness minus the generation's minimum ("windowing": real selection pressure when
   /// all durations are similar, e.g. 10..15 s); false = raw fitness as in the thesis (--no-roulette-window)
   bool roulette_window = true;

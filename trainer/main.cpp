@@ -96,6 +96,10 @@ int main(int argc, char** argv) {
                                               "(same layout and input scaling as the trainer's; default: random genes)");
   app.add_option("--init-sigma", ga.init_sigma, "std. dev. of the noise added to --init-policy's genes")
       ->capture_default_str();
+  app.add_option("--episodes-per-match", ga.episodes_per_match,
+                 "an extension: play an evaluation as matches of at most this many episodes, each with its own seed "
+                 "and so its own join gaps (0: one match per evaluation, the default)")
+      ->capture_default_str();
   app.add_flag("--common-seeds", ga.common_seeds, "an extension: one evaluation seed per batch and, in-process, "
                                                  "paired episodes (each reseeded from the seed), so chromosomes "
                                                  "are compared on the same episodes");

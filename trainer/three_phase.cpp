@@ -25,27 +25,39 @@ GaState ThreePhaseGa::initial_state() const {
 void ThreePhaseGa::evaluate_(std::vector<Individual*> inds, int episodes, const char* tag, GaState& state,
                              GenerationRow& row) {
   if (inds.empty()) return;
+  // Each evaluation is one match, or (--episodes-per-match M) ceil(episodes / M) matches of at most M episodes.
+  const int per_match = config_.episodes_per_match > 0 ? std::min(config_.episodes_per_match, episodes) : episodes;
+  const int matches = (episodes + per_match - 1) / per_match;
+  std::vector<std::uint64_t> common;
+  if (config_.common_seeds) {
+    for (int m = 0; m < matches; ++m) common.push_back(state.streams.evaluation());
+  }
   std::vector<EvalRequest> requests;
-  requests.reserve(inds.size());
-  const std::uint64_t common = config_.common_seeds ? state.streams.evaluation() : 0;
+  requests.reserve(inds.size() * static_cast<std::size_t>(matches));
   for (Individual* ind : inds) {
-    EvalRequest r;
-    r.genome = &ind->genome;
-    r.episodes = episodes;
-    r.seed = config_.common_seeds ? common : state.streams.evaluation();
-    r.label = "g" + std::to_string(row.generation) + "-id" + std::to_string(ind->id) + "-" + tag;
-    requests.push_back(std::move(r));
+    for (int m = 0; m < matches; ++m) {
+      EvalRequest r;
+      r.genome = &ind->genome;
+      r.episodes = std::min(per_match, episodes - m * per_match);
+      r.seed = config_.common_seeds ? common[static_cast<std::size_t>(m)] : state.streams.evaluation();
+      r.label = "g" + std::to_string(row.generation) + "-id" + std::to_string(ind->id) + "-" + tag +
+                (matches > 1 ? "-m" + std::to_string(m) : "");
+      requests.push_back(std::move(r));
+    }
   }
   const std::vector<EvalResult> results = evaluator_.evaluate(requests);
   if (results.size() != requests.size()) throw EvaluationError("evaluator returned a wrong number of results");
   for (std::size_t i = 0; i < inds.size(); ++i) {
-    const auto& d = results[i].durations_s;
-    if (d.size() != static_cast<std::size_t>(episodes)) {
-      throw EvaluationError("evaluation " + requests[i].label + " returned " + std::to_string(d.size()) +
-                            " episodes, expected " + std::to_string(episodes));
-    }
     double sum = 0.0;
-    for (const double x : d) sum += x;
+    for (int m = 0; m < matches; ++m) {
+      const std::size_t k = i * static_cast<std::size_t>(matches) + static_cast<std::size_t>(m);
+      const auto& d = results[k].durations_s;
+      if (d.size() != static_cast<std::size_t>(requests[k].episodes)) {
+        throw EvaluationError("evaluation " + requests[k].label + " returned " + std::to_string(d.size()) +
+                              " episodes, expected " + std::to_string(requests[k].episodes));
+      }
+      for (const double x : d) sum += x;
+    }
     inds[i]->fitness = sum / static_cast<double>(episodes);
     inds[i]->episodes = episodes;
   }

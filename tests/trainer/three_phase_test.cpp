@@ -244,6 +244,35 @@ TEST(ThreePhaseGa, CommonSeedsGiveOneSeedPerBatch) {
   }
 }
 
+TEST(ThreePhaseGa, EpisodesPerMatchSplitsEachEvaluationIntoMatchesOfTheirOwn) {
+  for (const bool common : {false, true}) {
+    GaConfig c = small_config();
+    c.episodes_best = 10;
+    c.episodes_per_match = 4;
+    c.common_seeds = common;
+    RecordingEvaluator ev;
+    ThreePhaseGa ga(c, ev, quiet());
+    GaState s = ga.initial_state();
+    ga.step(s);  // pre-evolution: 12 chromosomes x N_B 10 = 3 matches (4, 4, 2 episodes) each
+    ASSERT_EQ(ev.batches.size(), 1u);
+    const auto& batch = ev.batches[0];
+    ASSERT_EQ(batch.size(), 36u);
+    std::set<std::uint64_t> seeds;
+    for (std::size_t i = 0; i < batch.size(); ++i) {
+      EXPECT_EQ(batch[i].episodes, i % 3 == 2 ? 2 : 4) << batch[i].label;
+      EXPECT_NE(batch[i].label.find("-m" + std::to_string(i % 3)), std::string::npos) << batch[i].label;
+      seeds.insert(batch[i].seed);
+      if (common && i >= 3) EXPECT_EQ(batch[i].seed, batch[i % 3].seed);  // every chromosome gets the same matches
+    }
+    EXPECT_EQ(seeds.size(), common ? 3u : 36u);
+    // The fitness is the mean over all the matches' episodes: the fake evaluator's noiseless value.
+    for (const Individual& ind : s.population) {
+      EXPECT_EQ(ind.episodes, 10);
+      EXPECT_NEAR(ind.fitness, FakeEvaluator{}.expected_duration_s(ind.genome), 3.0);
+    }
+  }
+}
+
 TEST(ThreePhaseGa, BreedKeepsBoundsAndPopulationSize) {
   GaConfig c = small_config();
   c.population = 7;  // odd: the last child of the last pair is dropped
