@@ -215,7 +215,12 @@ int main(int argc, char** argv) {
       spec.command += " # resumed: " + command;
     } else {
       if (!init_policy.empty()) {
-        const keepaway::PolicyFile start = keepaway::load_policy_file(init_policy);
+        keepaway::PolicyFile start;
+        try {
+          start = keepaway::load_policy_file(init_policy);
+        } catch (const keepaway::PolicyFileError& e) {
+          throw CLI::ValidationError(std::string("--init-policy: ") + e.what());
+        }
         if (start.input_scaling != trainer::trainer_input_scaling(ga.layout)) {
           throw CLI::ValidationError("--init-policy " + init_policy + ": its input_scaling is not the trainer's "
                                      "(distances x 0.1, angles x 1/90)");

@@ -107,6 +107,8 @@ TEST_F(TrainerCli, HelpAndUsageErrors) {
   EXPECT_EQ(run({"--population", "6"}), 2);  // neither --out nor --resume
   EXPECT_EQ(run({"--out", (root_ / "x").string(), "--log-level", "loud"}), 2);
   EXPECT_NE(output().find("--log-level"), std::string::npos) << output();
+  EXPECT_EQ(run({"--out", (root_ / "x").string(), "--init-policy", (root_ / "missing.json").string()}), 2);
+  EXPECT_NE(output().find("--init-policy: "), std::string::npos) << output();
   EXPECT_EQ(run({"--resume", (root_ / "nothing").string()}), 1);
   EXPECT_NE(output().find("no checkpoint"), std::string::npos) << output();
 }
