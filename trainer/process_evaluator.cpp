@@ -177,11 +177,11 @@ std::vector<std::string> ProcessEvaluator::player_command(const EvalRequest& req
   if (options_.kickoff != Kickoff::kHeld && options_.join_cycles != 0) {
     // The chain: player i joins once player i - 1 has had its gap of thinks (the trainer cannot pace rcssserver).
     const fs::path dir = policy.parent_path();
+    // The last player signals its first think too: then everybody is in and the trainer may kick off.
+    const bool last = index + 1 == options_.keepers + options_.takers;
     if (index > 0) argv.insert(argv.end(), {"--join-after", (dir / ("join." + std::to_string(index))).string()});
-    if (index + 1 < options_.keepers + options_.takers) {
-      argv.insert(argv.end(), {"--signal-join", (dir / ("join." + std::to_string(index + 1))).string() + ":" +
-                                                    std::to_string(std::max(gaps[static_cast<std::size_t>(index)], 1))});
-    }
+    argv.insert(argv.end(), {"--signal-join", (dir / ("join." + std::to_string(index + 1))).string() + ":" +
+                                                  std::to_string(last ? 1 : std::max(gaps[static_cast<std::size_t>(index)], 1))});
   }
   if (options_.kickoff == Kickoff::kHeld) {
     // A joined player hears nothing until everybody has: it must not take the silence for a vanished server.
@@ -331,6 +331,15 @@ ProcessEvaluator::Attempt ProcessEvaluator::run_attempt_(const EvalRequest& requ
       return fail(error.empty() ? "cannot send (done) to the server" : error);
     }
   } else if (options_.kickoff == Kickoff::kTrainer) {
+    if (options_.join_cycles != 0) {
+      // Chained players join over several cycles: kick off once the last one has had its first think.
+      const fs::path all_in = dir / ("join." + std::to_string(total));
+      if (!wait_until([&] { return fs::exists(all_in); }, options_.connect_timeout_s * total)) {
+        if (auto e = server.poll()) return fail("the server ended (" + e->describe() + ") while the players joined");
+        return fail("the players' join chain did not complete within " +
+                    std::to_string(static_cast<int>(options_.connect_timeout_s * total)) + " s (see the players' logs)");
+      }
+    }
     std::string error;
     if (!coach.start(ports[1], options_.connect_timeout_s, error)) return fail(error);
   }

@@ -5,6 +5,7 @@
 #include <spdlog/sinks/null_sink.h>
 
 #include <algorithm>
+#include <random>
 #include <stdexcept>
 #include <type_traits>
 #include <variant>
@@ -46,6 +47,8 @@ Server::Server(const MatchParams& params, std::uint64_t seed, ServerOptions opti
   if (!log_) log_ = std::make_shared<spdlog::logger>("minisim.server", std::make_shared<spdlog::sinks::null_sink_mt>());
   sim_ = std::make_unique<Simulation>(params_, seed, log_);
   sim_->set_episode_reseed(options_.episode_reseed);
+  std::mt19937_64 first_join(seed ^ 0x66697273746a6f69ULL);  // "firstjoi": a draw of its own, apart from the match's
+  first_join_thinks_ = static_cast<int>(first_join() % 3);
   text_.reserve(4096);
 }
 
@@ -538,6 +541,11 @@ void Server::run_synch_until_think(std::int64_t now_ms) {
       case SynchEvent::kCoach: send_coach_visuals(); break;
       case SynchEvent::kThink:
         send_think();
+        if (first_join_thinks_ > 0 && order_.empty()) {
+          --first_join_thinks_;  // the first init waits for the drawn third of the see-tick period
+          break;
+        }
+        first_join_thinks_ = 0;
         for (auto& d : deferred_inits_)
           if (sessions_.find(d.client) == sessions_.end()) handle_init(d.kind, d.client, d.datagram);
         deferred_inits_.clear();

@@ -133,6 +133,10 @@ class Server {
     std::string datagram;
   };
   std::vector<DeferredInit> deferred_inits_;   ///< inits sent during the pause before a think, read after it
+  /// Thinks to nobody before the first player's init is read: rcssserver's loop runs from its start, so the first
+  /// player joins at a chance third of its 300 ms period of see ticks (which sets whose sees come after the think
+  /// at synch_offset 60); minisim draws that third from its seed (0, 1 or 2).
+  int first_join_thinks_ = 0;
   std::vector<PlayerCommands> pending_;        ///< per player id, commands for the next step
   std::string text_;                           ///< reusable encode buffer
   VisualSensation visual_;

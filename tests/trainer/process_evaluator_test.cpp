@@ -146,8 +146,9 @@ TEST_F(ProcessEvaluatorTest, WithoutTheHeldClockPlayersJoinInAChainWithTheMatchs
   for (int i = 0; i < 5; ++i) {
     const auto argv = ev.player_command(reqs[0], i, 7001, "/m/policy.json");
     EXPECT_EQ(value(argv, "--join-after"), i == 0 ? "-" : "/m/join." + std::to_string(i)) << i;
+    // The last one signals its first think, which tells the evaluator that everybody is in.
     EXPECT_EQ(value(argv, "--signal-join"),
-              i == 4 ? "-" : "/m/join." + std::to_string(i + 1) + ":" + std::to_string(gaps[static_cast<std::size_t>(i)]))
+              "/m/join." + std::to_string(i + 1) + ":" + std::to_string(i == 4 ? 1 : gaps[static_cast<std::size_t>(i)]))
         << i;
   }
   o.join_cycles = 0;  // no chain: every player as soon as the previous one is in

@@ -31,17 +31,14 @@ struct Minisim {
         "server::coach_port=" + std::to_string(port + 1), "server::olcoach_port=" + std::to_string(port + 2)};
     args.insert(args.end(), extra.begin(), extra.end());
     process.emplace(args, dir.path() / "minisim.log", dir.path());
-    // wait until it answers: a trainer init is harmless (it can leave again)
-    for (int i = 0; i < 100 && !ready(); ++i) std::this_thread::sleep_for(std::chrono::milliseconds(20));
+    // Wait until its three ports are bound. (Not with a probe client: in synchronous mode minisim, as rcssserver,
+    // reads a newcomer's init only after the next think, so a probe that gives up early stays connected.)
+    for (int i = 0; i < 250 && !ready(); ++i) std::this_thread::sleep_for(std::chrono::milliseconds(20));
   }
-  bool ready() {
-    UdpClient probe;
-    probe.send("(init (version 15))", port + 1);
-    auto m = probe.receive(50);
-    if (!m) return false;
-    while (probe.receive(50)) {
+  bool ready() const {
+    for (int p = port; p < port + 3; ++p) {
+      if (ka::test::udp_ports_free(p, 1)) return false;
     }
-    probe.send("(bye)");
     return true;
   }
   std::string log() const {
