@@ -5,6 +5,7 @@ add_library(trainer_core
   coach_start.cpp
   evaluator_factory.cpp
   fake_evaluator.cpp
+  duration_stats.cpp
   final_benchmark.cpp
   ga_config.cpp
   ga_state.cpp

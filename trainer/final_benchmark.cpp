@@ -8,22 +8,6 @@
 
 namespace trainer {
 
-DurationStats duration_stats(const std::vector<double>& d) {
-  DurationStats s;
-  s.episodes = static_cast<int>(d.size());
-  if (d.empty()) return s;
-  double sum = 0.0;
-  for (double x : d) sum += x;
-  s.mean_s = sum / static_cast<double>(d.size());
-  if (d.size() > 1) {
-    double sq = 0.0;
-    for (double x : d) sq += (x - s.mean_s) * (x - s.mean_s);
-    s.std_s = std::sqrt(sq / static_cast<double>(d.size() - 1));
-    s.ci95_s = 1.96 * s.std_s / std::sqrt(static_cast<double>(d.size()));
-  }
-  return s;
-}
-
 nlohmann::json to_json(const BenchmarkResult& r) {
   const auto stats = [](const DurationStats& s) {
     return nlohmann::json{{"episodes", s.episodes}, {"mean_s", s.mean_s}, {"std_s", s.std_s}, {"ci95_s", s.ci95_s}};

@@ -7,19 +7,11 @@
 
 #include <nlohmann/json.hpp>
 
+#include "trainer/duration_stats.hpp"
 #include "trainer/evaluator.hpp"
 #include "trainer/genome.hpp"
 
 namespace trainer {
-
-/// Mean, standard deviation and 95 % CI half-width (normal approximation) of episode durations.
-struct DurationStats {
-  int episodes = 0;
-  double mean_s = 0.0;
-  double std_s = 0.0;
-  double ci95_s = 0.0;
-};
-DurationStats duration_stats(const std::vector<double>& durations_s);
 
 /// The evolved policy and hand-coded, each over the same matches (seeds) of one server.
 struct BenchmarkResult {

@@ -13,6 +13,7 @@
 #include "keepaway_agent/join_gaps.hpp"
 #include "keepaway_agent/policy.hpp"
 #include "trainer/inprocess/in_process_match.hpp"
+#include "trainer/duration_stats.hpp"
 #include "trainer/match_seeds.hpp"
 #include "trainer/parallel_requests.hpp"
 
@@ -20,25 +21,6 @@ namespace {
 
 /// Seconds of one simulator cycle in the classic set-up.
 constexpr double kCycleSeconds = 0.1;
-
-struct Summary {
-  double mean = 0, std = 0, ci95 = 0;
-};
-
-Summary summarise(const std::vector<double>& d) {
-  Summary s;
-  if (d.empty()) return s;
-  double sum = 0;
-  for (double x : d) sum += x;
-  s.mean = sum / static_cast<double>(d.size());
-  if (d.size() > 1) {
-    double ss = 0;
-    for (double x : d) ss += (x - s.mean) * (x - s.mean);
-    s.std = std::sqrt(ss / static_cast<double>(d.size() - 1));
-    s.ci95 = 1.96 * s.std / std::sqrt(static_cast<double>(d.size()));
-  }
-  return s;
-}
 
 std::vector<std::string> split_commas(const std::string& s) {
   std::vector<std::string> out;
@@ -142,8 +124,8 @@ int main(int argc, char** argv) {
   try {
     for (const auto& spec : specs) {
       const std::vector<double> d = play(spec, episodes, per_match, join_cycles, seed, jobs, keepers, takers, server_args);
-      const Summary s = summarise(d);
-      std::printf("%-40s %8zu %8.2f %8.2f %8.2f\n", spec.c_str(), d.size(), s.mean, s.std, s.ci95);
+      const trainer::DurationStats s = trainer::duration_stats(d);
+      std::printf("%-40s %8zu %8.2f %8.2f %8.2f\n", spec.c_str(), d.size(), s.mean_s, s.std_s, s.ci95_s);
       std::fflush(stdout);
       for (std::size_t i = 0; i < d.size() && csv_out; ++i) csv_out << spec << ',' << i + 1 << ',' << d[i] << '\n';
     }
