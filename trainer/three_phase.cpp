@@ -6,6 +6,8 @@
 #include <stdexcept>
 #include <string>
 
+#include <fmt/format.h>
+
 #include "trainer/operators.hpp"
 
 namespace trainer {
@@ -40,8 +42,9 @@ void ThreePhaseGa::evaluate_(std::vector<Individual*> inds, int episodes, const 
       r.genome = &ind->genome;
       r.episodes = std::min(per_match, episodes - m * per_match);
       r.seed = config_.common_seeds ? common[static_cast<std::size_t>(m)] : state.streams.evaluation();
-      r.label = "g" + std::to_string(row.generation) + "-id" + std::to_string(ind->id) + "-" + tag +
-                (matches > 1 ? "-m" + std::to_string(m) : "");
+      // fmt, not operator+: GCC 12 at -O3 warns falsely (-Wrestrict) on chains of string temporaries here.
+      r.label = matches > 1 ? fmt::format("g{}-id{}-{}-m{}", row.generation, ind->id, tag, m)
+                            : fmt::format("g{}-id{}-{}", row.generation, ind->id, tag);
       requests.push_back(std::move(r));
     }
   }
