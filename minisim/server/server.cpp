@@ -81,7 +81,11 @@ void Server::receive(ClientKind kind, ClientId client, std::string_view datagram
     // The first player to join an empty server is read likewise, after a think that went to nobody.
     const bool awaiting_dones = think_outstanding_ && !all_done();
     if (params_.server.synch_mode && options_.prekickoff_think_ms > 0 && !awaiting_dones && sim_->state().time <= 0) {
-      if (deferred_inits_.size() < 64) deferred_inits_.push_back({kind, client, std::string(datagram)});
+      if (deferred_inits_.size() < 64) {
+        deferred_inits_.push_back({kind, client, std::string(datagram)});
+      } else {
+        log_->warn("client {}: more than 64 newcomers before one think; its datagram is dropped", client);
+      }
       return;
     }
     handle_init(kind, client, datagram);
