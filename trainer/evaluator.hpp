@@ -19,7 +19,7 @@ struct EvalRequest {
   std::string label;        ///< names the evaluation in logs and errors, e.g. "g3-i17-nd"
   /// Non-empty: the keepers play this policy ("hand", "random", "hold", "nn:FILE") and `genome` is not used; for
   /// benchmarks beside the genomes. Evaluators of real matches support it; the fake one refuses it.
-  std::string keeper_policy;
+  std::string keeper_policy{};  // {}: brace-initialised requests may leave it out (-Wmissing-field-initializers)
 };
 
 /// Durations of the episodes of one evaluation.

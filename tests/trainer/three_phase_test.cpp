@@ -262,7 +262,9 @@ TEST(ThreePhaseGa, EpisodesPerMatchSplitsEachEvaluationIntoMatchesOfTheirOwn) {
       EXPECT_EQ(batch[i].episodes, i % 3 == 2 ? 2 : 4) << batch[i].label;
       EXPECT_NE(batch[i].label.find("-m" + std::to_string(i % 3)), std::string::npos) << batch[i].label;
       seeds.insert(batch[i].seed);
-      if (common && i >= 3) EXPECT_EQ(batch[i].seed, batch[i % 3].seed);  // every chromosome gets the same matches
+      if (common && i >= 3) {
+        EXPECT_EQ(batch[i].seed, batch[i % 3].seed);  // every chromosome gets the same matches
+      }
     }
     EXPECT_EQ(seeds.size(), common ? 3u : 36u);
     // The fitness is the mean over all the matches' episodes: the fake evaluator's noiseless value.
