@@ -30,6 +30,7 @@ void GaConfig::validate() const {
   require(max_generations >= 0 && max_generations <= 1000000, "generations", max_generations, "0..1000000");
   require(convergence_limit >= 1, "convergence", convergence_limit, ">= 1");
   require(best_list_size >= 1 && best_list_size <= population, "best-list", best_list_size, "1..population");
+  require(tournament >= 0 && tournament <= population, "tournament", tournament, "0 (roulette wheel) .. --population");
   require(elite >= 0 && elite <= best_list_size && elite < population, "elite", elite,
           "0..best-list and below population");
   require(std::isfinite(init_sigma) && init_sigma > 0.0, "init-sigma", init_sigma, "> 0");
@@ -64,6 +65,7 @@ nlohmann::json to_json(const GaConfig& c) {
                         {"common-seeds", c.common_seeds},
                         {"episodes-per-match", c.episodes_per_match},
                         {"roulette-window", c.roulette_window},
+                        {"tournament", c.tournament},
                         {"gene-min", c.bounds.lo},
                         {"gene-max", c.bounds.hi},
                         {"keepers", c.layout.keepers},
@@ -96,6 +98,7 @@ GaConfig ga_config_from_json(const nlohmann::json& j, GaConfig c) {
       else if (key == "common-seeds") c.common_seeds = value.get<bool>();
       else if (key == "episodes-per-match") c.episodes_per_match = value.get<int>();
       else if (key == "roulette-window") c.roulette_window = value.get<bool>();
+      else if (key == "tournament") c.tournament = value.get<int>();
       else if (key == "gene-min") c.bounds.lo = value.get<double>();
       else if (key == "gene-max") c.bounds.hi = value.get<double>();
       else if (key == "keepers") c.layout.keepers = value.get<int>();

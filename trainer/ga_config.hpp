@@ -44,6 +44,9 @@ struct GaConfig {
   /// Roulette weights: true = fitness minus the generation's minimum ("windowing": real selection pressure when
   /// all durations are similar, e.g. 10..15 s); false = raw fitness as in the thesis (--no-roulette-window)
   bool roulette_window = true;
+  /// An extension: parents by tournaments of this many (0 = roulette wheel, the thesis). Roulette pressure shrinks
+  /// when N_D's noise is as large as the fitness differences; a tournament's depends on ranks only (--tournament)
+  int tournament = 0;
   GeneBounds bounds{};             ///< every gene's interval (--gene-min, --gene-max)
   GenomeLayout layout{};           ///< network shape (--keepers, --takers, --hidden, --biases)
   bool operator==(const GaConfig&) const = default;

@@ -108,6 +108,10 @@ int main(int argc, char** argv) {
   app.add_flag("--roulette-window,!--no-roulette-window", ga.roulette_window,
                "roulette weights = fitness minus the generation's minimum (default); --no-roulette-window: raw "
                "fitness as in the thesis");
+  app.add_option("--tournament", ga.tournament,
+                 "an extension: choose each parent as the fittest of this many drawn at random (0: roulette wheel, "
+                 "the thesis)")
+      ->capture_default_str();
   app.add_option("--gene-min", ga.bounds.lo, "lower bound of every gene")->capture_default_str();
   app.add_option("--gene-max", ga.bounds.hi, "upper bound of every gene")->capture_default_str();
   app.add_option("--keepers", ga.layout.keepers, "keepers (n)")->capture_default_str();

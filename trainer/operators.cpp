@@ -1,4 +1,4 @@
-// Roulette-wheel selection, one-point crossover and Gaussian or Cauchy mutation; every draw from the caller's stream.
+// Roulette-wheel or tournament selection, one-point crossover and Gaussian or Cauchy mutation; every draw from the caller's stream.
 #include "trainer/operators.hpp"
 
 #include <algorithm>
@@ -27,6 +27,18 @@ std::size_t roulette_select(std::span<const double> fitness, std::mt19937_64& rn
     if (target < acc) return i;
   }
   return last_positive;  // rounding: u*total landed on the very end
+}
+
+std::size_t tournament_select(std::span<const double> fitness, int size, std::mt19937_64& rng) {
+  if (fitness.empty()) throw std::invalid_argument("tournament_select: empty population");
+  if (size < 1) throw std::invalid_argument("tournament_select: size must be at least 1");
+  std::uniform_int_distribution<std::size_t> pick(0, fitness.size() - 1);
+  std::size_t best = pick(rng);
+  for (int i = 1; i < size; ++i) {
+    const std::size_t c = pick(rng);
+    if (fitness[c] > fitness[best]) best = c;
+  }
+  return best;
 }
 
 std::size_t one_point_crossover(const Genome& a, const Genome& b, double rate, std::mt19937_64& rng,

@@ -1,4 +1,4 @@
-// Genetic operators: roulette-wheel selection, one-point crossover, Gaussian or Cauchy mutation with bound clamping.
+// Genetic operators: roulette-wheel or tournament selection, one-point crossover, Gaussian or Cauchy mutation with bound clamping.
 #pragma once
 
 #include <cstddef>
@@ -13,6 +13,10 @@ namespace trainer {
 
 /// Index drawn with probability fitness[i] / sum (negative fitness counts as 0; all zero: uniform).
 std::size_t roulette_select(std::span<const double> fitness, std::mt19937_64& rng);
+
+/// Tournament selection: the fittest of `size` indices drawn uniformly with replacement (ties: the first drawn).
+/// Selection pressure set by `size` alone, whatever the spread of the fitness values.
+std::size_t tournament_select(std::span<const double> fitness, int size, std::mt19937_64& rng);
 
 /// One-point crossover: with probability `rate` the children swap tails after a cut point drawn uniformly in
 /// [1, n-1] (returned, 0 = no crossover, children are copies). Parents must have equal length.

@@ -88,8 +88,12 @@ Population ThreePhaseGa::breed(const Population& parents, GaState& state, int ge
   elite.resize(std::min(elite.size(), static_cast<std::size_t>(config_.elite)));
   for (const Individual* e : elite) children.push_back(*e);
   while (children.size() < size) {
-    const Individual& a = parents[roulette_select(fitness, state.streams.selection)];
-    const Individual& b = parents[roulette_select(fitness, state.streams.selection)];
+    auto select = [&] {
+      return config_.tournament > 0 ? tournament_select(fitness, config_.tournament, state.streams.selection)
+                                    : roulette_select(fitness, state.streams.selection);
+    };
+    const Individual& a = parents[select()];
+    const Individual& b = parents[select()];
     Individual ca;
     Individual cb;
     one_point_crossover(a.genome, b.genome, config_.crossover_rate, state.streams.crossover, ca.genome, cb.genome);

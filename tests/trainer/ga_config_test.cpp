@@ -20,6 +20,7 @@ TEST(GaConfig, ThesisDefaults) {
   EXPECT_EQ(c.convergence_limit, 50);
   EXPECT_EQ(c.best_list_size, 10);
   EXPECT_EQ(c.elite, 0);  // the thesis keeps no elite
+  EXPECT_EQ(c.tournament, 0);  // ... and selects by roulette wheel
   EXPECT_EQ(c.layout.gene_count(), 117u);
   EXPECT_NO_THROW(c.validate());
 }
@@ -38,6 +39,8 @@ TEST(GaConfig, InvalidValuesNameTheFlag) {
       {[](GaConfig& c) { c.best_list_size = 51; }, "--best-list 51"},
       {[](GaConfig& c) { c.elite = 11; }, "--elite 11"},
       {[](GaConfig& c) { c.elite = -1; }, "--elite -1"},
+      {[](GaConfig& c) { c.tournament = -1; }, "--tournament -1"},
+      {[](GaConfig& c) { c.tournament = 51; }, "--tournament 51"},
       {[](GaConfig& c) { c.bounds.hi = -2.0; }, "--gene-max -2"},
       {[](GaConfig& c) { c.layout.keepers = 1; }, "--keepers 1"},
       {[](GaConfig& c) { c.layout.takers = 0; }, "--takers 0"},
@@ -63,6 +66,7 @@ TEST(GaConfig, JsonRoundTripAndUnknownKeys) {
   c.layout.hidden_sizes = {4};
   c.layout.biases = true;
   c.elite = 2;
+  c.tournament = 3;
   c.mutation_distribution = MutationDistribution::kCauchy;
   c.layout.shared = true;
   EXPECT_EQ(ga_config_from_json(to_json(c)), c);

@@ -1,4 +1,4 @@
-// Tests of roulette-wheel selection, one-point crossover and Gaussian and Cauchy mutation with fixed seeds.
+// Tests of roulette-wheel and tournament selection, one-point crossover and Gaussian and Cauchy mutation with fixed seeds.
 #include "trainer/operators.hpp"
 
 #include <gtest/gtest.h>
@@ -47,6 +47,41 @@ Genome ramp(std::size_t n, double base) {
   Genome g;
   for (std::size_t i = 0; i < n; ++i) g.genes.push_back(base + static_cast<double>(i));
   return g;
+}
+
+TEST(TournamentSelect, PicksByRankWithTheTournamentsOdds) {
+  // With replacement, the r-th worst of n wins a tournament of k with chance (r^k - (r-1)^k) / n^k.
+  std::mt19937_64 rng(11);
+  const std::vector<double> fitness{10.0, 40.0, 20.0, 30.0};  // ranks 1, 4, 2, 3
+  const std::array<double, 4> expected{1.0 / 16, 7.0 / 16, 3.0 / 16, 5.0 / 16};
+  std::array<int, 4> counts{};
+  const int draws = 40000;
+  for (int i = 0; i < draws; ++i) ++counts.at(tournament_select(fitness, 2, rng));
+  for (std::size_t i = 0; i < 4; ++i) {
+    EXPECT_NEAR(counts[i] / static_cast<double>(draws), expected[i], 0.012) << "index " << i;
+  }
+}
+
+TEST(TournamentSelect, SizeOneIsUniformAndScaleDoesNotMatter) {
+  std::mt19937_64 rng(5);
+  const std::vector<double> fitness{100.0, 1.0, 50.0};
+  std::array<int, 3> counts{};
+  for (int i = 0; i < 9000; ++i) ++counts.at(tournament_select(fitness, 1, rng));
+  for (const int c : counts) EXPECT_NEAR(c / 9000.0, 1.0 / 3.0, 0.02);
+  // Only ranks count: adding a constant to every fitness changes no pick.
+  std::vector<double> shifted = fitness;
+  for (double& f : shifted) f += 1000.0;
+  std::mt19937_64 a(77);
+  std::mt19937_64 b(77);
+  for (int i = 0; i < 200; ++i) EXPECT_EQ(tournament_select(fitness, 3, a), tournament_select(shifted, 3, b));
+}
+
+TEST(TournamentSelect, RejectsAnEmptyPopulationAndSizeZero) {
+  std::mt19937_64 rng(1);
+  const std::vector<double> none;
+  const std::vector<double> some{1.0, 2.0};
+  EXPECT_THROW((void)tournament_select(none, 2, rng), std::invalid_argument);
+  EXPECT_THROW((void)tournament_select(some, 0, rng), std::invalid_argument);
 }
 
 TEST(OnePointCrossover, RateZeroCopiesParents) {

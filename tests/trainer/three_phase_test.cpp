@@ -146,6 +146,25 @@ TEST(ThreePhaseGa, ImprovesOnTheFakeLandscape) {
   }
 }
 
+TEST(ThreePhaseGa, TournamentSelectionImprovesOnTheFakeLandscape) {
+  GaConfig c = small_config();
+  c.population = 30;
+  c.max_generations = 40;
+  c.tournament = 3;
+  FakeEvaluator ev;
+  ThreePhaseGa ga(c, ev, quiet());
+  GaState s = ga.initial_state();
+  ga.evolve(s);
+  EXPECT_GT(s.history.back().best_list_max, s.history.front().best_list_max + 3.0);
+  EXPECT_GT(s.history.back().mean, s.history.front().mean + 3.0);
+  // It is another run than the roulette wheel's from the same seed.
+  c.tournament = 0;
+  ThreePhaseGa roulette(c, ev, quiet());
+  GaState r = roulette.initial_state();
+  roulette.evolve(r);
+  EXPECT_NE(generations_csv(s.history), generations_csv(r.history));
+}
+
 TEST(ThreePhaseGa, SameSeedSameRunDifferentSeedDifferentRun) {
   FakeEvaluator ev;
   GaConfig c = small_config();
