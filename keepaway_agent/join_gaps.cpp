@@ -4,18 +4,16 @@
 #include <algorithm>
 #include <stdexcept>
 
+#include "rcss_client/protocol/splitmix64.hpp"
+
 namespace keepaway {
 
 std::vector<int> join_gaps(std::uint64_t match_seed, int count) {
   std::vector<int> gaps;
   std::uint64_t x = match_seed ^ 0x6a6f696e67617073ULL;  // "joingaps": apart from the match's other streams
   for (int i = 0; i < count; ++i) {
-    x += 0x9e3779b97f4a7c15ULL;
-    std::uint64_t z = x;
-    z = (z ^ (z >> 30)) * 0xbf58476d1ce4e5b9ULL;
-    z = (z ^ (z >> 27)) * 0x94d049bb133111ebULL;
-    z ^= z >> 31;
-    gaps.push_back(static_cast<int>(z % 3) + 1);
+    gaps.push_back(static_cast<int>(rcss::protocol::splitmix64(x) % 3) + 1);
+    x += rcss::protocol::kSplitMix64Increment;
   }
   return gaps;
 }

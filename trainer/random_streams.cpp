@@ -4,14 +4,11 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "rcss_client/protocol/splitmix64.hpp"
+
 namespace trainer {
 
-std::uint64_t mix64(std::uint64_t x) {
-  x += 0x9e3779b97f4a7c15ULL;
-  x = (x ^ (x >> 30)) * 0xbf58476d1ce4e5b9ULL;
-  x = (x ^ (x >> 27)) * 0x94d049bb133111ebULL;
-  return x ^ (x >> 31);
-}
+using rcss::protocol::splitmix64;
 
 std::uint64_t derive_seed(std::uint64_t seed, std::string_view name) {
   std::uint64_t h = 0xcbf29ce484222325ULL;  // FNV-1a over the name
@@ -19,7 +16,7 @@ std::uint64_t derive_seed(std::uint64_t seed, std::string_view name) {
     h ^= static_cast<unsigned char>(c);
     h *= 0x100000001b3ULL;
   }
-  return mix64(mix64(seed) ^ h);
+  return splitmix64(splitmix64(seed) ^ h);
 }
 
 std::string engine_state(const std::mt19937_64& engine) {

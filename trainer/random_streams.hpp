@@ -8,9 +8,6 @@
 
 namespace trainer {
 
-/// SplitMix64 finaliser: a well-mixed 64-bit hash of x.
-std::uint64_t mix64(std::uint64_t x);
-
 /// Seed of the sub-stream `name` of master seed `seed` (independent of every other name).
 std::uint64_t derive_seed(std::uint64_t seed, std::string_view name);
 

@@ -1,15 +1,12 @@
 // Derives the named random streams of a Simulation from one seed (SplitMix64 of the seed and a stream index).
 #include "minisim/core/simulation.hpp"
 
+#include "rcss_client/protocol/splitmix64.hpp"
+
 namespace minisim {
 namespace {
 
-std::uint64_t splitmix64(std::uint64_t x) {
-  x += 0x9e3779b97f4a7c15ULL;
-  x = (x ^ (x >> 30)) * 0xbf58476d1ce4e5b9ULL;
-  x = (x ^ (x >> 27)) * 0x94d049bb133111ebULL;
-  return x ^ (x >> 31);
-}
+using rcss::protocol::splitmix64;
 
 }  // namespace
 
