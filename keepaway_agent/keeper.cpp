@@ -114,22 +114,22 @@ BodyCommand Keeper::without_ball(const WorldModel& wm) {
   // Everyone, self included, is judged by the same estimate, so the keepers agree on who goes.
   const int my_cycles = skills::cycles_to_ball(wm, wm.self().pos, kTeammateSpeed, 1);
   bool fastest = true;
+  int fastest_cycles = my_cycles;
   for (const auto& m : mates) {
     const int t = skills::cycles_to_ball(wm, m.pos, kTeammateSpeed, 1);
-    if (t < my_cycles || (t == my_cycles && m.unum < wm.self().unum)) {
-      fastest = false;
-      break;
-    }
+    if (t < my_cycles || (t == my_cycles && m.unum < wm.self().unum)) fastest = false;
+    fastest_cycles = std::min(fastest_cycles, t);
   }
   if (fastest) return skills::intercept(wm, kBackUp_m);
-  // Get open: the pass would come from where the ball is.
+  // Get open for the pass that comes from where the fastest teammate will have the ball.
+  const Vec2 pass_from = wm.ball_pos_after(fastest_cycles);
   std::vector<Vec2> others = positions(mates);
   const auto opp = positions(opponents);
   others.insert(others.end(), opp.begin(), opp.end());
-  Vec2 target = get_open_point(region_from(wm), wm.ball().pos, others, opp);
+  Vec2 target = get_open_point(region_from(wm), pass_from, others, opp);
   // Keep the previous point while its pass cone is clear and it is not clearly more congested: a keeper that keeps
   // running between grid points is not where the pass goes.
-  if (open_target_ && !pass_cone_blocked(wm.ball().pos, *open_target_, opp)) {
+  if (open_target_ && !pass_cone_blocked(pass_from, *open_target_, opp)) {
     auto congestion = [&](Vec2 p) {
       double c = 0.0;
       for (const Vec2& o : others) c += 1.0 / std::max(p.dist(o), 0.1);
