@@ -35,7 +35,8 @@ void KeepawayAgent::track_episode() {
     const int cycles = wm_.time() - episode_start_time_;
     ++stats_.episodes;
     stats_.episode_cycles += cycles;
-    log_->info("episode {} ended after {} cycles ({:.1f} s)", stats_.episodes, cycles, cycles / 10.0);
+    log_->info("episode {} ended after {} cycles ({:.1f} s)", stats_.episodes, cycles,
+               cycles * wm_.server_params().simulator_step / 1000.0);
   }
   episode_start_time_ = wm_.time();
   if (keeper_) keeper_->on_episode_start(wm_);

@@ -13,7 +13,7 @@
 #                match m sees the same arrangement on every server and a run repeats
 #   A real rcssserver (command named rcssserver*) gets a scratch HOME and RCSS_CONF_DIR, removed afterwards.
 #   Output in DIR: benchmark.csv, benchmark.png, per policy and match <tag>.<m>.kwy, per policy <tag>.episodes (the .kwy episode lines:
-#   episode, start, end, duration in 100 ms cycles, o|t), and policies.tsv (policy, its .episodes file).
+#   episode, start, end, duration in cycles, o|t), and policies.tsv (policy, its .episodes file, seconds a cycle).
 set -euo pipefail
 root="$(cd "$(dirname "$0")/.." && pwd)"
 episodes=500 policies=hold,random,hand server_cmd="" out="" bin="$root/build/bin" seed=1 matches=10
@@ -38,6 +38,14 @@ while (($#)); do
 done
 [[ "$matches" =~ ^[1-9][0-9]*$ ]] || { echo "benchmark_policies: --matches must be a positive integer, got '$matches'" >&2; exit 2; }
 [[ "$seed" =~ ^[0-9]+$ ]] || { echo "benchmark_policies: --seed must be a non-negative integer, got '$seed'" >&2; exit 2; }
+# The cycle length the durations are counted in: the last server::simulator_step among the --server-args (ms).
+step_ms=100
+for token in "${server_args[@]}"; do
+  [[ "$token" == server::simulator_step=* ]] || continue
+  step_ms=${token#*=}
+  [[ "$step_ms" =~ ^[1-9][0-9]{0,4}$ ]] || { echo "benchmark_policies: bad $token: a whole number of ms in 1..99999 is needed" >&2; exit 2; }
+done
+cycle_s=$(awk -v ms="$step_ms" 'BEGIN { printf "%.6g", ms / 1000 }')
 IFS=, read -r -a list <<<"$policies"
 ((${#list[@]})) || { echo "benchmark_policies: --policies is empty" >&2; exit 2; }
 
@@ -169,18 +177,18 @@ run_policy() {
 printf 'policy\tmatch\tjoin_gaps_thinks\n' >"$out/joins.tsv"
 csv="$out/benchmark.csv"
 echo "policy,episodes,mean_s,std_s,ci95_s,taken,out" >"$csv"
-printf 'policy\tepisodes_file\n' >"$out/policies.tsv"
+printf 'policy\tepisodes_file\tcycle_s\n' >"$out/policies.tsv"
 for policy in "${list[@]}"; do
   tag=$(echo "$policy" | sed 's/^nn:.*\//nn_/; s/[^A-Za-z0-9_.-]/_/g')
   echo "benchmark_policies: $policy, ${count[$policy]} episodes on $server_name ..." >&2
   t0=$(date +%s)
   run_policy "$policy" "$tag" "${count[$policy]}"
   echo "benchmark_policies: $policy done in $(( $(date +%s) - t0 )) s" >&2
-  awk -F'\t' -v p="$policy" 'NF >= 5 { n++; d = $4 / 10; s += d; ss += d * d; c[$5]++ }
+  awk -F'\t' -v p="$policy" -v cs="$cycle_s" 'NF >= 5 { n++; d = $4 * cs; s += d; ss += d * d; c[$5]++ }
     END { m = s / n; v = n > 1 ? (ss - n * m * m) / (n - 1) : 0; if (v < 0) v = 0; sd = sqrt(v);
           printf "%s,%d,%.3f,%.3f,%.3f,%d,%d\n", p, n, m, sd, 1.96 * sd / sqrt(n), c["t"], c["o"] }' \
     "$out/$tag.episodes" >>"$csv"
-  printf '%s\t%s\n' "$policy" "$tag.episodes" >>"$out/policies.tsv"
+  printf '%s\t%s\t%s\n' "$policy" "$tag.episodes" "$cycle_s" >>"$out/policies.tsv"
 done
 
 echo

@@ -1,7 +1,7 @@
 # Report of scripts/compare_servers.sh: episode durations of two servers side by side (table, CSV, PNG of the CDFs).
 # Usage: /usr/bin/python3 scripts/compare_servers_report.py --out DIR [--setup TEXT] NAME_A=DIR_A NAME_B=DIR_B
 # Each DIR is a benchmark_policies.sh output directory: policies.tsv lists its policies and their .episodes files
-# (the .kwy episode lines: episode, start, end, duration in 100 ms cycles, o|t). Writes DIR/compare_servers.csv and
+# (the .kwy episode lines: episode, start, end, duration in cycles, o|t) and the run's seconds per cycle. Writes DIR/compare_servers.csv and
 # DIR/compare_servers.png; needs Debian's python3-numpy, python3-scipy and python3-matplotlib.
 import argparse
 import csv
@@ -12,11 +12,11 @@ import sys
 import numpy as np
 from scipy import stats
 
-CYCLE_S = 0.1
+DEFAULT_CYCLE_S = 0.1  # rcssserver's simulator_step, when policies.tsv does not give the run's
 
 
-def read_episodes(path):
-    """Durations in seconds and end kinds ('o' or 't') of a .episodes (or .kwy) file."""
+def read_episodes(path, cycle_s=DEFAULT_CYCLE_S):
+    """Durations in seconds and end kinds ('o' or 't') of a .episodes (or .kwy) file, cycle_s seconds a cycle."""
     durations, ends = [], []
     with open(path, encoding="utf-8") as f:
         for line in f:
@@ -25,7 +25,7 @@ def read_episodes(path):
             fields = line.split()
             if len(fields) < 5:
                 continue
-            durations.append(int(fields[3]) * CYCLE_S)
+            durations.append(int(fields[3]) * cycle_s)
             ends.append(fields[4])
     if not durations:
         raise ValueError(f"{path}: no episode lines")
@@ -41,7 +41,8 @@ def read_run(directory):
         next(rows, None)
         for row in rows:
             if len(row) >= 2:
-                runs[row[0]] = read_episodes(os.path.join(directory, row[1]))
+                cycle_s = float(row[2]) if len(row) >= 3 and row[2] else DEFAULT_CYCLE_S
+                runs[row[0]] = read_episodes(os.path.join(directory, row[1]), cycle_s)
     if not runs:
         raise ValueError(f"{index}: no policies")
     return runs

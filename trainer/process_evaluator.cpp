@@ -109,6 +109,9 @@ Kickoff kickoff_from_name(const std::string& name) {
 ProcessEvaluator::ProcessEvaluator(ProcessEvaluatorOptions options, std::shared_ptr<spdlog::logger> logger)
     : options_(std::move(options)), log_(std::move(logger)) {
   if (!log_) throw std::invalid_argument("ProcessEvaluator: logger required");
+  std::vector<std::string> tokens = classic_keepaway_tokens();
+  tokens.insert(tokens.end(), options_.server_args.begin(), options_.server_args.end());
+  cycle_s_ = cycle_seconds(tokens);
   if (options_.server_cmd.empty()) throw std::invalid_argument("--server-cmd must not be empty");
   if (options_.player_cmd.empty()) throw std::invalid_argument("--player-cmd must not be empty");
   if (options_.jobs < 1 || options_.jobs > 256) {
@@ -349,7 +352,7 @@ ProcessEvaluator::Attempt ProcessEvaluator::run_attempt_(const EvalRequest& requ
     auto episodes = read_episodes(dir);
     if (episodes.size() >= n) {
       stop_all();
-      for (std::size_t e = 0; e < n; ++e) result.durations_s.push_back(episodes[e].duration_cycles * options_.cycle_s);
+      for (std::size_t e = 0; e < n; ++e) result.durations_s.push_back(episodes[e].duration_cycles * cycle_s_);
       result.ok = true;
       return result;
     }

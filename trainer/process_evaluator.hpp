@@ -60,7 +60,6 @@ struct ProcessEvaluatorOptions {
   /// --signal-join). 0: every player as soon as the previous one is in.
   int join_cycles = 0;
   double connect_timeout_s = 5.0;        ///< longest wait for one connection (then go on), s
-  double cycle_s = 0.1;                  ///< duration of one simulator cycle, s
   /// Writes the keepers' policy file for a genome (required).
   std::function<void(const Genome&, const std::filesystem::path&)> write_policy;
 };
@@ -100,6 +99,7 @@ class ProcessEvaluator final : public Evaluator {
 
   ProcessEvaluatorOptions options_;
   std::shared_ptr<spdlog::logger> log_;
+  double cycle_s_ = 0.1;  ///< from the server tokens' simulator_step
 };
 
 }  // namespace trainer

@@ -27,14 +27,15 @@ HAND_A = [(int(c), "t" if rng.random() < 0.4 else "o") for c in rng.integers(20,
 HAND_B = [(int(c), "t" if rng.random() < 0.5 else "o") for c in rng.integers(30, 500, 150)]
 
 
-def write_run(directory, episodes):
-    """A benchmark_policies.sh output dir: policies.tsv and one .episodes file (tab-separated .kwy lines) a policy."""
+def write_run(directory, episodes, cycle_s=None):
+    """A benchmark_policies.sh output dir: policies.tsv and one .episodes file (tab-separated .kwy lines) a policy;
+    without cycle_s the older policies.tsv of two columns."""
     os.makedirs(directory)
     with open(os.path.join(directory, "policies.tsv"), "w") as index:
-        index.write("policy\tepisodes_file\n")
+        index.write("policy\tepisodes_file\n" if cycle_s is None else "policy\tepisodes_file\tcycle_s\n")
         for policy, eps in episodes.items():
             tag = policy.replace(":", "_").replace("/", "_")
-            index.write(f"{policy}\t{tag}.episodes\n")
+            index.write(f"{policy}\t{tag}.episodes\n" if cycle_s is None else f"{policy}\t{tag}.episodes\t{cycle_s}\n")
             with open(os.path.join(directory, f"{tag}.episodes"), "w") as f:
                 start = 0
                 for i, (cycles, end) in enumerate(eps, 1):
@@ -106,6 +107,22 @@ class ReportTest(unittest.TestCase):
         self.assertIn("62.5%", hold_line)
         self.assertIn("83.3%", hold_line)
         self.assertFalse(any(line.startswith("random ") for line in out.splitlines()))
+
+    def test_cycle_length_from_policies_tsv(self):
+        # A run at server::simulator_step=200 lists 0.2 s a cycle: its durations are twice as long in seconds.
+        t = self.tmp.name
+        write_run(os.path.join(t, "slow"), {"hold": HOLD_A}, cycle_s=0.2)
+        write_run(os.path.join(t, "fast"), {"hold": HOLD_A}, cycle_s=0.1)
+        out = os.path.join(t, "out_cycle")
+        env = dict(os.environ, MPLCONFIGDIR=os.path.join(t, "mpl"))
+        proc = subprocess.run([sys.executable, REPORT, "--out", out, f"slow={t}/slow", f"fast={t}/fast"],
+                              capture_output=True, text=True, env=env)
+        self.assertEqual(proc.returncode, 0, proc.stderr)
+        with open(os.path.join(out, "compare_servers.csv")) as f:
+            row = next(csv.DictReader(f))
+        self.assertAlmostEqual(float(row["slow_mean_s"]), 2 * 2.975, places=6)
+        self.assertAlmostEqual(float(row["fast_mean_s"]), 2.975, places=6)
+        self.assertAlmostEqual(float(row["mean_ratio"]), 2.0, places=6)
 
     def test_png(self):
         png = os.path.join(self.out, "compare_servers.png")

@@ -19,9 +19,6 @@
 
 namespace {
 
-/// Seconds of one simulator cycle in the classic set-up.
-constexpr double kCycleSeconds = 0.1;
-
 std::vector<std::string> split_commas(const std::string& s) {
   std::vector<std::string> out;
   std::stringstream in(s);
@@ -46,7 +43,7 @@ std::vector<double> play(const std::string& spec, int episodes, int per_match, i
     mo.join_cycles = join_cycles;
     mo.keeper_policy = [spec, keepers, takers](int unum) { return keepaway::make_policy(spec, keepers, takers, unum); };
     const int n = std::min(per_match, episodes - static_cast<int>(m) * per_match);
-    durations[m] = trainer::inprocess::play_episode_durations_s(std::move(mo), n, kCycleSeconds);
+    durations[m] = trainer::inprocess::play_episode_durations_s(std::move(mo), n);
   });
   std::vector<double> all;
   for (const auto& v : durations) all.insert(all.end(), v.begin(), v.end());

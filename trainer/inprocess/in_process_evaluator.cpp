@@ -17,7 +17,6 @@ InProcessEvaluator::InProcessEvaluator(InProcessEvaluatorOptions options, std::s
   if (options_.jobs < 1 || options_.jobs > 256) {
     throw std::invalid_argument("--jobs " + std::to_string(options_.jobs) + " is out of range (allowed: 1..256)");
   }
-  if (!(options_.cycle_s > 0.0)) throw std::invalid_argument("cycle_s must be > 0");
   (void)keepaway::parse_join_cycles(keepaway::join_cycles_name(options_.join_cycles));  // throws when out of range
   MatchSetup probe;
   probe.keepers = options_.layout.keepers;
@@ -50,7 +49,7 @@ EvalResult InProcessEvaluator::evaluate_one(const EvalRequest& request) const {
         return std::unique_ptr<keepaway::Policy>(std::make_unique<keepaway::NeuralPolicy>(*file, unum, "nn:" + label));
       };
     }
-    return EvalResult{play_episode_durations_s(std::move(mo), request.episodes, options_.cycle_s)};
+    return EvalResult{play_episode_durations_s(std::move(mo), request.episodes)};
   } catch (const EvaluationError&) {
     throw;
   } catch (const std::exception& e) {

@@ -18,7 +18,6 @@ struct InProcessEvaluatorOptions {
   GenomeLayout layout;                   ///< network shape of the genomes (and n keepers vs t takers)
   int jobs = 1;                          ///< matches in parallel (threads), 1..256
   std::vector<std::string> server_args;  ///< extra server::name=value tokens, after the classic set-up
-  double cycle_s = 0.1;                  ///< duration of one simulator cycle, s
   bool paired_episodes = false;          ///< MatchOptions::paired_episodes for every match
   int join_cycles = 0;                   ///< MatchOptions::join_cycles for every match (0..1000 or kSeededJoinGaps)
 };

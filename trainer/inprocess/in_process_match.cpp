@@ -9,6 +9,7 @@
 #include <stdexcept>
 
 #include "keepaway_agent/join_gaps.hpp"
+#include "trainer/classic_setup.hpp"
 
 namespace trainer::inprocess {
 namespace {
@@ -187,7 +188,8 @@ const std::vector<EpisodeRecord>& InProcessMatch::run(int episodes) {
   return episodes_;
 }
 
-std::vector<double> play_episode_durations_s(MatchOptions options, int episodes, double cycle_s) {
+std::vector<double> play_episode_durations_s(MatchOptions options, int episodes) {
+  const double cycle_s = cycle_seconds(classic_server_tokens(options.setup));
   InProcessMatch match(std::move(options));
   const auto& records = match.run(episodes);
   std::vector<double> durations;

@@ -103,8 +103,8 @@ class InProcessMatch {
 /// Parses the episode lines of .kwy text (lines starting with '#' are skipped). Throws std::invalid_argument.
 std::vector<EpisodeRecord> parse_kwy_text(const std::string& text);
 
-/// Plays a new match with `options` until `episodes` episodes have ended; their durations in seconds (`cycle_s`
-/// seconds a cycle), in play order. Throws as InProcessMatch does.
-std::vector<double> play_episode_durations_s(MatchOptions options, int episodes, double cycle_s);
+/// Plays a new match with `options` until `episodes` episodes have ended; their durations in seconds (the cycle
+/// length from the match's server::simulator_step), in play order. Throws as InProcessMatch does.
+std::vector<double> play_episode_durations_s(MatchOptions options, int episodes);
 
 }  // namespace trainer::inprocess

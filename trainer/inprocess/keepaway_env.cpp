@@ -8,6 +8,7 @@
 #include <thread>
 
 #include "keepaway_agent/policy.hpp"
+#include "trainer/classic_setup.hpp"
 
 namespace trainer::inprocess {
 
@@ -128,6 +129,7 @@ KeepawayEnv::KeepawayEnv(EnvOptions options) : options_(std::move(options)) {
   }
   if (options_.max_episode_cycles < 1) throw std::invalid_argument("max_episode_cycles must be >= 1");
   (void)build_match_params(options_.setup);
+  cycle_s_ = cycle_seconds(classic_server_tokens(options_.setup));
 }
 
 KeepawayEnv::~KeepawayEnv() { stop_match(); }
@@ -181,7 +183,7 @@ StepResult KeepawayEnv::step(int action) {
   const Shared::Event e = s.resume();
   if (e == Shared::Event::kFailed) throw std::runtime_error("keepaway env: " + s.error);
   StepResult r;
-  r.reward = (s.cycle - s.last_cycle) * options_.cycle_s;
+  r.reward = (s.cycle - s.last_cycle) * cycle_s_;
   r.observation = s.features;
   r.terminated = e == Shared::Event::kEpisodeEnd;
   r.truncated = e == Shared::Event::kTruncated;

@@ -17,7 +17,6 @@ struct EnvOptions {
   int learner_unum = 1;               ///< the keeper whose decisions the environment exposes (1..n)
   KeeperPolicyFactory other_keepers;  ///< policies of the other keepers (null: hand-coded)
   long max_episode_cycles = 3000;     ///< truncation cap: cycles of one episode (300 s)
-  double cycle_s = 0.1;               ///< duration of one simulator cycle, s
 };
 
 /// What step() returns.
@@ -59,6 +58,7 @@ class KeepawayEnv {
   void stop_match();
 
   EnvOptions options_;
+  double cycle_s_ = 0.1;  ///< from the match's simulator_step
   std::shared_ptr<Shared> shared_;
 };
 

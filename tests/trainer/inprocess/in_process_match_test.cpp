@@ -6,6 +6,7 @@
 #include <sstream>
 #include <unistd.h>
 
+#include "trainer/classic_setup.hpp"
 #include "trainer/inprocess/in_process_match.hpp"
 
 namespace trainer::inprocess {
@@ -109,6 +110,29 @@ TEST(InProcessMatch, BadOverridesAreRefused) {
   MatchOptions p = options(1);
   p.setup.keepers = 1;
   EXPECT_THROW(InProcessMatch{std::move(p)}, std::invalid_argument);
+}
+
+TEST(CycleSeconds, FromTheLastSimulatorStepElseRcssserversDefault) {
+  EXPECT_DOUBLE_EQ(cycle_seconds({}), 0.1);
+  EXPECT_DOUBLE_EQ(cycle_seconds(classic_keepaway_tokens()), 0.1);
+  EXPECT_DOUBLE_EQ(cycle_seconds({"server::simulator_step=200", "server::synch_offset=60"}), 0.2);
+  EXPECT_DOUBLE_EQ(cycle_seconds({"server::simulator_step=200", "server::simulator_step=50"}), 0.05);
+  for (const char* bad : {"server::simulator_step=0", "server::simulator_step=-5", "server::simulator_step=fast",
+                          "server::simulator_step=", "server::simulator_step=200000"}) {
+    EXPECT_THROW((void)cycle_seconds({bad}), std::invalid_argument) << bad;
+  }
+}
+
+TEST(PlayEpisodeDurations, CountSecondsAtTheMatchsSimulatorStep) {
+  for (const int step_ms : {100, 200}) {
+    MatchOptions o = options(5);
+    if (step_ms != 100) o.setup.server_args = {"server::simulator_step=" + std::to_string(step_ms)};
+    InProcessMatch m(o);
+    const auto& eps = m.run(3);
+    const std::vector<double> seconds = play_episode_durations_s(o, 3);
+    ASSERT_EQ(seconds.size(), 3u);
+    for (std::size_t i = 0; i < 3; ++i) EXPECT_DOUBLE_EQ(seconds[i], eps[i].duration * step_ms / 1000.0) << step_ms;
+  }
 }
 
 TEST(ParseKwyText, RejectsMalformedLines) {
