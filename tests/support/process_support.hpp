@@ -46,6 +46,18 @@ inline bool udp_ports_free(int base, int count = 3) {
   return ok;
 }
 
+/// Polls until a server has bound all of UDP ports base .. base+count-1 (true) or `timeout` has passed (false).
+inline bool wait_udp_ports_bound(int base, int count, std::chrono::milliseconds timeout) {
+  const auto end = std::chrono::steady_clock::now() + timeout;
+  for (;;) {
+    bool all = true;
+    for (int p = base; p < base + count && all; ++p) all = !udp_ports_free(p, 1);
+    if (all) return true;
+    if (std::chrono::steady_clock::now() >= end) return false;
+    std::this_thread::sleep_for(std::chrono::milliseconds(10));
+  }
+}
+
 /// A base port P such that P, P+1 and P+2 are free for UDP on 127.0.0.1 right now, drawn below Linux's ephemeral
 /// range (32768+) so reply sockets bound to port 0 cannot take it. Throws std::runtime_error after 200 tries.
 inline int free_port_triple() {

@@ -36,7 +36,7 @@ TEST(KeepawayMatch, ThreeKeepersTwoTakersPlayTwentyEpisodesOnMinisim) {
       "server::port=" + p, "server::coach_port=" + std::to_string(port + 1), "server::olcoach_port=" + std::to_string(port + 2),
       "--max-episodes", "20", "--seed", "7"};
   auto server = std::make_unique<ChildProcess>(server_args, dir / "minisim.log");
-  std::this_thread::sleep_for(std::chrono::milliseconds(300));
+  ASSERT_TRUE(ka::test::wait_udp_ports_bound(port, 3, std::chrono::seconds(20))) << slurp(dir / "minisim.log");
   std::vector<std::unique_ptr<ChildProcess>> players;
   for (int i = 1; i <= 5; ++i) {
     const bool keeper = i <= 3;
@@ -45,7 +45,9 @@ TEST(KeepawayMatch, ThreeKeepersTwoTakersPlayTwentyEpisodesOnMinisim) {
                                  "--host", "127.0.0.1", "--port", p, "--team", keeper ? "Keepers" : "Takers", "--policy", "hand",
                                  "--seed", std::to_string(100 + i), "--server-timeout-ms", "2000"},
         dir / ("player" + std::to_string(i) + ".log")));
-    if (i == 3) std::this_thread::sleep_for(std::chrono::milliseconds(200));  // keepers first: the left side
+    // Keepers first (the left side): each player joins once the one before it is in.
+    const fs::path log = dir / ("player" + std::to_string(i) + ".log");
+    ASSERT_TRUE(ka::test::wait_for_text(log, "connected as", std::chrono::seconds(20))) << slurp(log);
   }
   const auto status = server->wait_for(std::chrono::seconds(60));
   ASSERT_TRUE(status.has_value()) << "minisim did not finish 20 episodes in 60 s; log:\n" << slurp(dir / "minisim.log");
@@ -117,16 +119,18 @@ TEST(KeepawayMatch, HandCodedKeepersKeepTheBallOnARealRcssserver) {
       "server::game_logging=false", "server::text_logging=false", "server::port=" + p,
       "server::coach_port=" + std::to_string(port + 1), "server::olcoach_port=" + std::to_string(port + 2)};
   auto server = std::make_unique<ChildProcess>(server_args, dir / "rcssserver.log", dir);
-  std::this_thread::sleep_for(std::chrono::milliseconds(500));
+  ASSERT_TRUE(ka::test::wait_udp_ports_bound(port, 3, std::chrono::seconds(20))) << slurp(dir / "rcssserver.log");
   std::vector<std::unique_ptr<ChildProcess>> players;
   for (int i = 1; i <= 5; ++i) {
     const bool keeper = i <= 3;
     players.push_back(std::make_unique<ChildProcess>(
         std::vector<std::string>{bin + "/keepaway_player", "--role", keeper ? "keeper" : "taker", "--port", p, "--team",
                                  keeper ? "keepers" : "takers", "--policy", "hand", "--seed", std::to_string(200 + i),
-                                 "--server-timeout-ms", "3000", "--log-level", "warn"},
+                                 "--server-timeout-ms", "3000"},
         dir / ("player" + std::to_string(i) + ".log")));
-    if (i == 3) std::this_thread::sleep_for(std::chrono::milliseconds(300));  // keepers first: the left side
+    // Keepers first (the left side): each player joins once the one before it is in.
+    const fs::path log = dir / ("player" + std::to_string(i) + ".log");
+    ASSERT_TRUE(ka::test::wait_for_text(log, "connected as", std::chrono::seconds(20))) << slurp(log);
   }
   constexpr int kEpisodes = 40;
   std::vector<int> durations;

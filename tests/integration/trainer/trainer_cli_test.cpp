@@ -270,8 +270,10 @@ TEST_F(TrainerCli, KilledDuringARunResumesToTheSameResult) {
     p.stop();
   }
   int orphans = 1;
-  for (int tries = 0; tries < 200 && orphans > 0; ++tries) {
-    std::this_thread::sleep_for(std::chrono::milliseconds(10));
+  // Up to 10 s: under ctest -j on two cores the kernel may take a while to deliver every PR_SET_PDEATHSIG.
+  for (const auto until = std::chrono::steady_clock::now() + std::chrono::seconds(10);
+       orphans > 0 && std::chrono::steady_clock::now() < until;) {
+    std::this_thread::sleep_for(std::chrono::milliseconds(20));
     orphans = processes_mentioning((killed / "matches").string());
   }
   EXPECT_EQ(orphans, 0) << "match processes outlived the killed trainer";
