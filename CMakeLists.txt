@@ -15,6 +15,16 @@ option(KA_BUILD_BENCHMARKS "Build the Google Benchmark programs" ON)
 option(KA_BUILD_FUZZERS "Build libFuzzer targets (needs clang)" OFF)
 option(KA_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(KA_WERROR "Treat warnings as errors" OFF)
+# The Python package (pybind11); off under the sanitizers, whose runtime a Python interpreter does not load.
+if(KA_SANITIZE OR KA_BUILD_FUZZERS)
+  set(_ka_python_default OFF)
+else()
+  set(_ka_python_default ON)
+endif()
+option(KA_BUILD_PYTHON "Build the Python package keepaway (needs pybind11-dev, python3-dev)" ${_ka_python_default})
+if(KA_BUILD_PYTHON)
+  set(CMAKE_POSITION_INDEPENDENT_CODE ON)  # the static libraries go into a shared module
+endif()
 
 set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
 
@@ -45,6 +55,9 @@ add_subdirectory(rcss_client)
 add_subdirectory(minisim)
 add_subdirectory(keepaway_agent)
 add_subdirectory(trainer)
+if(KA_BUILD_PYTHON)
+  add_subdirectory(python)
+endif()
 
 if(KA_BUILD_TESTS)
   enable_testing()

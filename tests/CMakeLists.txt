@@ -21,6 +21,12 @@ add_test(NAME compare_servers_report_test
          COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/scripts/test_compare_servers_report.py)
 set_tests_properties(compare_servers_report_test PROPERTIES TIMEOUT 120 SKIP_RETURN_CODE 77)
 # scripts/compare_runs on synthetic run directories; needs Debian's python3-numpy and python3-matplotlib.
+if(TARGET _keepaway)
+  add_test(NAME python_keepaway_test
+           COMMAND /usr/bin/python3 -m pytest -q -p no:cacheprovider ${CMAKE_CURRENT_SOURCE_DIR}/python)
+  set_tests_properties(python_keepaway_test PROPERTIES TIMEOUT 300
+                       ENVIRONMENT "PYTHONPATH=${CMAKE_BINARY_DIR}/python;KA_BIN_DIR=${CMAKE_BINARY_DIR}/bin")
+endif()
 add_test(NAME compare_runs_test COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/scripts/test_compare_runs.py)
 set_tests_properties(compare_runs_test PROPERTIES TIMEOUT 120 SKIP_RETURN_CODE 77)
 if(KA_BUILD_BENCHMARKS)

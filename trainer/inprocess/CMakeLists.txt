@@ -1,10 +1,11 @@
 # keepaway_inprocess: in-process matches (minisim's server + keepaway agents in one thread), the in-process
-# evaluator and the Gymnasium-shaped KeepawayEnv.
+# evaluator, policy evaluations (evaluate_policy) and the Gymnasium-shaped KeepawayEnv.
 add_library(keepaway_inprocess
   match_setup.cpp
   in_process_match.cpp
   in_process_evaluator.cpp
   keepaway_env.cpp
+  policy_evaluation.cpp
 )
 target_link_libraries(keepaway_inprocess PUBLIC ka_options trainer_core minisim_server keepaway spdlog::spdlog
                       Threads::Threads)

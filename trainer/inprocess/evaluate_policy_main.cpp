@@ -12,10 +12,8 @@
 
 #include "keepaway_agent/join_gaps.hpp"
 #include "keepaway_agent/policy.hpp"
-#include "trainer/inprocess/in_process_match.hpp"
 #include "trainer/duration_stats.hpp"
-#include "trainer/match_seeds.hpp"
-#include "trainer/parallel_requests.hpp"
+#include "trainer/inprocess/policy_evaluation.hpp"
 
 namespace {
 
@@ -26,28 +24,6 @@ std::vector<std::string> split_commas(const std::string& s) {
     if (!part.empty()) out.push_back(part);
   }
   return out;
-}
-
-/// Durations (s) of `episodes` episodes with the keepers playing `spec`, in matches seeded from `seed`.
-/// Matches hold `per_match` episodes each (the last one the rest), so a result does not depend on `jobs`.
-std::vector<double> play(const std::string& spec, int episodes, int per_match, int join_cycles, std::uint64_t seed,
-                         int jobs, int keepers, int takers, const std::vector<std::string>& server_args) {
-  const int matches = (episodes + per_match - 1) / per_match;
-  std::vector<std::vector<double>> durations(static_cast<std::size_t>(matches));
-  trainer::run_requests_in_parallel(static_cast<std::size_t>(matches), jobs, [&](std::size_t m) {
-    trainer::inprocess::MatchOptions mo;
-    mo.setup.keepers = keepers;
-    mo.setup.takers = takers;
-    mo.setup.seed = trainer::match_stream_seed(seed, "evaluate" + std::to_string(m));
-    mo.setup.server_args = server_args;
-    mo.join_cycles = join_cycles;
-    mo.keeper_policy = [spec, keepers, takers](int unum) { return keepaway::make_policy(spec, keepers, takers, unum); };
-    const int n = std::min(per_match, episodes - static_cast<int>(m) * per_match);
-    durations[m] = trainer::inprocess::play_episode_durations_s(std::move(mo), n);
-  });
-  std::vector<double> all;
-  for (const auto& v : durations) all.insert(all.end(), v.begin(), v.end());
-  return all;
 }
 
 }  // namespace
@@ -100,8 +76,22 @@ int main(int argc, char** argv) {
     std::cerr << "evaluate_policy: --policies is empty\n";
     return 2;
   }
+  std::vector<trainer::inprocess::PolicyEvaluation> evaluations;
   try {
-    for (const auto& spec : specs) (void)keepaway::make_policy(spec, keepers, takers, 1);  // bad specs fail first
+    for (const auto& spec : specs) {
+      trainer::inprocess::PolicyEvaluation e;
+      e.policy = spec;
+      e.episodes = episodes;
+      e.episodes_per_match = per_match;
+      e.join_cycles = join_cycles;
+      e.seed = seed;
+      e.jobs = jobs;
+      e.keepers = keepers;
+      e.takers = takers;
+      e.server_args = server_args;
+      trainer::inprocess::validate(e);  // bad specs and server tokens fail before any output
+      evaluations.push_back(std::move(e));
+    }
   } catch (const std::exception& e) {
     std::cerr << "evaluate_policy: " << e.what() << "\n";
     return 2;
@@ -119,8 +109,9 @@ int main(int argc, char** argv) {
               static_cast<unsigned long long>(seed), episodes, per_match);
   std::printf("%-40s %8s %8s %8s %8s\n", "policy", "episodes", "mean_s", "std_s", "ci95_s");
   try {
-    for (const auto& spec : specs) {
-      const std::vector<double> d = play(spec, episodes, per_match, join_cycles, seed, jobs, keepers, takers, server_args);
+    for (const auto& e : evaluations) {
+      const std::string& spec = e.policy;
+      const std::vector<double> d = trainer::inprocess::evaluate_policy_durations(e);
       const trainer::DurationStats s = trainer::duration_stats(d);
       std::printf("%-40s %8zu %8.2f %8.2f %8.2f\n", spec.c_str(), d.size(), s.mean_s, s.std_s, s.ci95_s);
       std::fflush(stdout);
