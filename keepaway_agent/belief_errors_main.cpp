@@ -36,6 +36,8 @@ int main(int argc, char** argv) {
   log->set_level(spdlog::level::from_str(level));
   log->set_pattern("[%n] [%l] %v");
 
+  // Exit 2: a named input is missing or not what it should be; exit 1: the report could not be written.
+  keepaway::BeliefErrors errors(frame == "mirrored" ? keepaway::RightFrame::kMirrored : keepaway::RightFrame::kField);
   try {
     rcss::protocol::GameLogReader reader;
     rcss::protocol::GameLog truth;
@@ -44,7 +46,6 @@ int main(int argc, char** argv) {
     if (truth.shows.empty()) throw std::runtime_error("game log '" + game_log + "' has no (show ...) lines");
     log->info("game log {}: {} shows, times {}-{}", game_log, truth.shows.size(), truth.shows.front().time,
               truth.shows.back().time);
-    keepaway::BeliefErrors errors(frame == "mirrored" ? keepaway::RightFrame::kMirrored : keepaway::RightFrame::kField);
     for (const auto& path : player_logs) {
       std::ifstream in(path);
       if (!in) throw std::runtime_error("cannot open player log '" + path + "'");
@@ -54,8 +55,13 @@ int main(int argc, char** argv) {
       log->info("player log {}: {} beliefs", path, beliefs.size());
       errors.add(truth, beliefs);
     }
-    const auto self = keepaway::summarize(errors.overall("self"));
-    if (self.count == 0) throw std::runtime_error("no belief matched a show of the game log (another match?)");
+    if (keepaway::summarize(errors.overall("self")).count == 0)
+      throw std::runtime_error("no belief matched a show of the game log (another match?)");
+  } catch (const std::exception& e) {
+    log->error("{}", e.what());
+    return 2;
+  }
+  try {
     if (const auto r = errors.right_self_medians(); r && r->second < 0.5 * r->first)
       log->warn("side-r self errors would be much smaller with --right-frame {}", frame == "field" ? "mirrored" : "field");
     std::cout << errors.format_text();

@@ -215,7 +215,11 @@ int main(int argc, char** argv) {
     trainer::GaState state;
     bool resuming = !resume_dir.empty();
     if (resuming) {
-      std::tie(spec, state) = trainer::load_run(resume_dir);
+      try {
+        std::tie(spec, state) = trainer::load_run(resume_dir);
+      } catch (const std::exception& e) {
+        throw CLI::ValidationError(std::string("--resume: ") + e.what());  // a named input that is not a run: exit 2
+      }
       spec.command += " # resumed: " + command;
     } else {
       if (!init_policy.empty()) {

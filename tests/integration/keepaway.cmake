@@ -9,3 +9,9 @@ if(TARGET minisim AND TARGET keepaway_player)
     LIBS ka_options keepaway)
   add_dependencies(keepaway_player_cli_test keepaway_player)
 endif()
+if(TARGET belief_errors)
+  ka_add_test(belief_errors_cli_test
+    SOURCES ${CMAKE_CURRENT_LIST_DIR}/keepaway/belief_errors_cli_test.cpp
+    LIBS ka_options)
+  add_dependencies(belief_errors_cli_test belief_errors)
+endif()

@@ -109,7 +109,7 @@ TEST_F(TrainerCli, HelpAndUsageErrors) {
   EXPECT_NE(output().find("--log-level"), std::string::npos) << output();
   EXPECT_EQ(run({"--out", (root_ / "x").string(), "--init-policy", (root_ / "missing.json").string()}), 2);
   EXPECT_NE(output().find("--init-policy: "), std::string::npos) << output();
-  EXPECT_EQ(run({"--resume", (root_ / "nothing").string()}), 1);
+  EXPECT_EQ(run({"--resume", (root_ / "nothing").string()}), 2);
   EXPECT_NE(output().find("no checkpoint"), std::string::npos) << output();
 }
 

@@ -1,0 +1,75 @@
+// belief_errors' command line: 0 with a report, 2 for a wrong command line or a named input that is missing or not
+// what it should be, 1 when the report cannot be written (the README's exit-code table).
+#include <gtest/gtest.h>
+
+#include <chrono>
+#include <filesystem>
+#include <fstream>
+#include <string>
+#include <vector>
+
+#include "tests/support/process_support.hpp"
+
+namespace {
+
+namespace fs = std::filesystem;
+using ka::test::ChildProcess;
+using ka::test::slurp;
+
+const fs::path kData = fs::path(KA_TEST_DATA_DIR) / "rcssserver15" / "our_agents";
+
+struct CliRun {
+  int status;
+  std::string output;
+};
+
+CliRun belief_errors(const std::vector<std::string>& args) {
+  ka::test::TempDir dir("ka_belief_cli");
+  std::vector<std::string> argv{std::string(KA_BIN_DIR) + "/belief_errors"};
+  argv.insert(argv.end(), args.begin(), args.end());
+  const auto out = dir.path() / "out.txt";
+  int status = -1;
+  {
+    ChildProcess p(argv, out);
+    p.wait_for(std::chrono::seconds(60));
+    status = p.stop();
+  }
+  return {status, slurp(out)};
+}
+
+TEST(BeliefErrorsCli, ReportsARecordedMatch) {
+  const CliRun r = belief_errors({"--game-log", (kData / "offset80.rcg").string(),
+                               (kData / "offset80_keeper1_beliefs.txt").string()});
+  ASSERT_EQ(r.status, 0) << r.output;
+  EXPECT_NE(r.output.find("median_m"), std::string::npos) << r.output;
+}
+
+TEST(BeliefErrorsCli, WrongCommandLinesAndBadInputsExitTwo) {
+  const std::string log = (kData / "offset80.rcg").string();
+  const std::string beliefs = (kData / "offset80_keeper1_beliefs.txt").string();
+  ka::test::TempDir dir("ka_belief_cli_bad");
+  const fs::path empty = dir.path() / "empty.txt";
+  std::ofstream(empty) << "no belief lines here\n";
+  const std::vector<std::pair<std::vector<std::string>, std::string>> table = {
+      {{"--no-such-flag", "--game-log", log, beliefs}, "no-such-flag"},
+      {{beliefs}, "--game-log"},
+      {{"--game-log", "/nonexistent.rcg", beliefs}, "nonexistent"},
+      {{"--game-log", log, "/nonexistent_beliefs.txt"}, "nonexistent_beliefs"},
+      {{"--game-log", log, empty.string()}, "no belief lines"},
+      {{"--game-log", beliefs, beliefs}, "game log"},
+  };
+  for (const auto& [args, expected] : table) {
+    const CliRun r = belief_errors(args);
+    EXPECT_EQ(r.status, 2) << args.back() << "\n" << r.output;
+    EXPECT_NE(r.output.find(expected), std::string::npos) << r.output;
+  }
+}
+
+TEST(BeliefErrorsCli, AReportThatCannotBeWrittenExitsOne) {
+  const CliRun r = belief_errors({"--game-log", (kData / "offset80.rcg").string(), "--csv", "/nonexistent_dir/x.csv",
+                               (kData / "offset80_keeper1_beliefs.txt").string()});
+  EXPECT_EQ(r.status, 1) << r.output;
+  EXPECT_NE(r.output.find("cannot write"), std::string::npos) << r.output;
+}
+
+}  // namespace
