@@ -248,4 +248,23 @@ inline std::string head_of(const std::string& msg) {
   return msg.substr(1, end == std::string::npos ? std::string::npos : end - 1);
 }
 
+/// What a program run to its end printed (stdout and stderr) and its exit status.
+struct ProgramRun {
+  int status = -1;
+  std::string output;
+};
+
+/// Runs `argv` in a scratch directory until it exits (stopped after `timeout`); its status and output.
+inline ProgramRun run_program(const std::vector<std::string>& argv, std::chrono::seconds timeout) {
+  TempDir dir("ka_run");
+  const auto out = dir.path() / "out.txt";
+  int status = -1;
+  {
+    ChildProcess p(argv, out);
+    p.wait_for(timeout);
+    status = p.stop();
+  }
+  return {status, slurp(out)};
+}
+
 }  // namespace ka::test

@@ -13,28 +13,15 @@
 namespace {
 
 namespace fs = std::filesystem;
-using ka::test::ChildProcess;
-using ka::test::slurp;
 
 const fs::path kData = fs::path(KA_TEST_DATA_DIR) / "rcssserver15" / "our_agents";
 
-struct CliRun {
-  int status;
-  std::string output;
-};
+using CliRun = ka::test::ProgramRun;
 
 CliRun belief_errors(const std::vector<std::string>& args) {
-  ka::test::TempDir dir("ka_belief_cli");
   std::vector<std::string> argv{std::string(KA_BIN_DIR) + "/belief_errors"};
   argv.insert(argv.end(), args.begin(), args.end());
-  const auto out = dir.path() / "out.txt";
-  int status = -1;
-  {
-    ChildProcess p(argv, out);
-    p.wait_for(std::chrono::seconds(60));
-    status = p.stop();
-  }
-  return {status, slurp(out)};
+  return ka::test::run_program(argv, std::chrono::seconds(60));
 }
 
 TEST(BeliefErrorsCli, ReportsARecordedMatch) {

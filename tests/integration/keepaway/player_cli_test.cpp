@@ -12,26 +12,13 @@
 
 namespace {
 
-using ka::test::ChildProcess;
-using ka::test::slurp;
 
-struct PlayerRun {
-  int status;
-  std::string output;
-};
+using PlayerRun = ka::test::ProgramRun;
 
 PlayerRun player(const std::vector<std::string>& args) {
-  ka::test::TempDir dir("ka_player_cli");
   std::vector<std::string> argv{std::string(KA_BIN_DIR) + "/keepaway_player"};
   argv.insert(argv.end(), args.begin(), args.end());
-  const auto out = dir.path() / "out.txt";
-  int status = -1;
-  {
-    ChildProcess p(argv, out);
-    p.wait_for(std::chrono::seconds(20));
-    status = p.stop();
-  }
-  return {status, slurp(out)};
+  return ka::test::run_program(argv, std::chrono::seconds(20));
 }
 
 TEST(KeepawayPlayerCli, PrintsTheJoinGapsOfASeed) {
