@@ -63,6 +63,10 @@ class KeepawayAgent {
   rcss::client::WorldModel& world() { return wm_; }
   const AgentStats& stats() const { return stats_; }
   const Keeper* keeper() const { return keeper_ ? &*keeper_ : nullptr; }
+  /// Saves what the keeper's policy has learned (a no-op for takers and fixed policies); throws on an I/O error.
+  void flush_policy() {
+    if (keeper_) keeper_->flush_policy();
+  }
   bool synchronous() const { return synchronous_; }
   bool initialised() const { return initialised_; }
   const AgentConfig& config() const { return config_; }

@@ -25,12 +25,17 @@ Vec2 region_half(const WorldModel& wm) {
   return {r.length_m / 2.0, r.width_m / 2.0};
 }
 
+// The SMDP reward: seconds of play since `cycle`.
+double seconds_since(const WorldModel& wm, int cycle) { return (wm.cycle() - cycle) * wm.server_params().simulator_step / 1000.0; }
+
 }  // namespace
 
 Keeper::Keeper(int keepers, int takers, std::unique_ptr<Policy> policy, double min_conf)
     : keepers_(keepers), takers_(takers), policy_(std::move(policy)), min_conf_(min_conf) {}
 
 void Keeper::on_episode_start(const WorldModel& wm) {
+  if (last_choice_cycle_ >= 0) policy_->on_episode_end(seconds_since(wm, last_choice_cycle_));
+  last_choice_cycle_ = -1;
   pass_to_unum_ = 0;
   pass_kicks_ = 0;
   last_decision_cycle_ = wm.cycle();
@@ -89,6 +94,8 @@ BodyCommand Keeper::with_ball(const WorldModel& wm, std::mt19937_64& rng) {
   positions_.center = region_from(wm).center;
   positions_.k1 = 0;
   compute_state_features(positions_, features_);
+  if (last_choice_cycle_ >= 0) policy_->on_step_reward(seconds_since(wm, last_choice_cycle_));
+  last_choice_cycle_ = wm.cycle();
   const int action = std::clamp(policy_->choose(features_.values, rng), 0, keepers_ - 1);
   if (action == 0) {
     ++stats_.holds;

@@ -29,13 +29,15 @@ class Keeper {
 
   /// One cycle's commands; draws from `rng` only through the policy.
   CycleCommands act(const WorldModel& wm, std::mt19937_64& rng);
-  /// Forgets the ongoing pass (a new episode started).
+  /// Ends the policy's SMDP episode and forgets the ongoing pass (a new episode started).
   void on_episode_start(const WorldModel& wm);
 
   /// Replaces the policy (e.g. with the weight block of this keeper's uniform number).
   void set_policy(std::unique_ptr<Policy> policy) { policy_ = std::move(policy); }
   const KeeperStats& stats() const { return stats_; }
   const Policy& policy() const { return *policy_; }
+  /// Saves what a learning policy has learned.
+  void flush_policy() { policy_->flush(); }
   /// The features of the last decision (empty before the first).
   const StateFeatures& last_features() const { return features_; }
 
@@ -51,6 +53,7 @@ class Keeper {
   int pass_to_unum_ = 0;
   int pass_kicks_ = 0;
   int last_decision_cycle_ = -1;
+  int last_choice_cycle_ = -1;  // the policy's last choose() in this episode (-1: none yet)
   std::optional<Vec2> open_target_;  // the get-open point chosen last, kept unless clearly worse
   StatePositions positions_;
   StateFeatures features_;

@@ -30,6 +30,7 @@ int main(int argc, char** argv) {
   long max_cycles = -1;
   int silence_ms = 5000;
   bool no_say = false;
+  keepaway::PolicyOptions policy_options;
   std::string join_after, signal_join;
   std::vector<std::uint64_t> print_gaps;
   int join_delay_ms = 20;
@@ -39,7 +40,14 @@ int main(int argc, char** argv) {
   app.add_option("--host", host, "server host");
   app.add_option("--port", port, "server player port")->check(CLI::Range(1, 65535));
   app.add_option("--team", team, "team name (default: keepers or takers by role)");
-  app.add_option("--policy", policy_spec, "keeper policy: hand, random, hold or nn:FILE");
+  app.add_option("--policy", policy_spec, "keeper policy: hand, random, hold, nn:FILE (an evolved network) or sarsa:FILE "
+                                         "(Sarsa(lambda) weights, greedy unless --learn)");
+  app.add_flag("--learn", policy_options.learn, "sarsa:FILE learns online (epsilon-greedy) and saves its table into FILE "
+                                              "(created if missing; the other keepers' tables are kept)");
+  app.add_option("--save-every", policy_options.save_every_episodes, "with --learn: save FILE after this many episodes "
+                                                                   "(and at exit)")
+      ->capture_default_str()
+      ->check(CLI::Range(1, 100000000));
   app.add_option("--seed", seed, "seed of the agent's random stream (default: random, logged)");
   app.add_option("--log-level", level, "trace, debug, info, warn, error or off")
       ->check(CLI::IsMember({"trace", "debug", "info", "warn", "error", "off"}));
@@ -106,10 +114,15 @@ int main(int argc, char** argv) {
   try {
     if (config.role == keepaway::Role::kKeeper) {
       // The uniform number is known only after the init reply; a policy file is checked now and bound below.
-      policy = keepaway::make_policy(policy_spec, keepers, takers, 1);
+      policy = keepaway::make_policy(policy_spec, keepers, takers, 1, policy_options);
+    } else if (policy_options.learn) {
+      throw std::invalid_argument("--learn: a taker does not learn");
     }
-  } catch (const std::exception& e) {
+  } catch (const keepaway::PolicyFileError& e) {
     std::cerr << "--policy: " << e.what() << "\n";
+    return 2;
+  } catch (const std::exception& e) {
+    std::cerr << e.what() << "\n";  // names its flag
     return 2;
   }
 
@@ -132,7 +145,7 @@ int main(int argc, char** argv) {
       ropt.signal_after_thinks = std::stoi(signal_join.substr(signal_join.rfind(':') + 1));
     }
     keepaway::KeepawayAgent agent(config, std::move(policy), rng, log);
-    agent.set_policy_factory([&](int unum) { return keepaway::make_policy(policy_spec, keepers, takers, unum); });
+    agent.set_policy_factory([&](int unum) { return keepaway::make_policy(policy_spec, keepers, takers, unum, policy_options); });
     const auto end = keepaway::run_agent(agent, channel, ropt, *log);
     const auto& st = agent.stats();
     log->info("{}: {} cycles, {} episodes, {} datagrams ({} undecodable, {} server errors)",
@@ -141,6 +154,7 @@ int main(int argc, char** argv) {
     if (const auto* k = agent.keeper()) {
       log->info("decisions {} (hold {}, pass {}, forced hold {})", k->stats().decisions, k->stats().holds, k->stats().passes,
                 k->stats().forced_holds);
+      agent.flush_policy();
     }
     channel.close();
   } catch (const std::exception& e) {

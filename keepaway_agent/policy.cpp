@@ -1,6 +1,8 @@
 // Keeper decision policies: the three benchmark policies and the Eigen forward pass of evolved networks.
 #include "keepaway_agent/policy.hpp"
 
+#include "keepaway_agent/sarsa_policy.hpp"
+
 #include <cmath>
 #include <stdexcept>
 
@@ -93,7 +95,11 @@ int NeuralPolicy::choose(std::span<const double> features, std::mt19937_64&) {
   return best;
 }
 
-std::unique_ptr<Policy> make_policy(std::string_view spec, int keepers, int takers, int uniform) {
+std::unique_ptr<Policy> make_policy(std::string_view spec, int keepers, int takers, int uniform, const PolicyOptions& options) {
+  if (spec.starts_with("sarsa:") && spec.size() > 6) {
+    return std::make_unique<SarsaPolicy>(std::string(spec.substr(6)), keepers, takers, uniform, options);
+  }
+  if (options.learn) throw std::invalid_argument("--learn: policy '" + std::string(spec) + "' does not learn (only sarsa:FILE does)");
   if (spec == "hold") return std::make_unique<HoldPolicy>();
   if (spec == "random") return std::make_unique<RandomPolicy>(keepers);
   if (spec == "hand") return std::make_unique<HandCodedPolicy>(keepers, takers);
@@ -106,7 +112,7 @@ std::unique_ptr<Policy> make_policy(std::string_view spec, int keepers, int take
     }
     return std::make_unique<NeuralPolicy>(file, uniform, std::string(spec));
   }
-  throw std::invalid_argument("--policy: unknown policy '" + std::string(spec) + "' (hand, random, hold, nn:FILE)");
+  throw std::invalid_argument("--policy: unknown policy '" + std::string(spec) + "' (hand, random, hold, nn:FILE, sarsa:FILE)");
 }
 
 }  // namespace keepaway

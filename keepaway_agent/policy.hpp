@@ -20,8 +20,21 @@ class Policy {
   virtual ~Policy() = default;
   /// Chooses an action in [0, keepers); `rng` is the caller's seeded stream (only stochastic policies draw).
   virtual int choose(std::span<const double> features, std::mt19937_64& rng) = 0;
-  /// Short name for logs ("hold", "random", "hand", "nn:FILE").
+  /// Short name for logs ("hold", "random", "hand", "nn:FILE", "sarsa:FILE").
   virtual std::string name() const = 0;
+  /// SMDP hooks for learning policies (the others ignore them). The keeper calls on_step_reward() before every
+  /// choose() but an episode's first, with the seconds since its previous choose(), and on_episode_end() with the
+  /// seconds from its last choose() to the episode's end.
+  virtual void on_step_reward(double /*reward_s*/) {}
+  virtual void on_episode_end(double /*reward_s*/) {}
+  /// Saves what was learned (learning policies); throws on an I/O error.
+  virtual void flush() {}
+};
+
+/// How make_policy() builds learning policies.
+struct PolicyOptions {
+  bool learn = false;            ///< sarsa:FILE learns online (epsilon-greedy) and saves FILE; off: greedy play
+  int save_every_episodes = 200; ///< a learning keeper saves FILE after this many of its episodes (and at flush)
 };
 
 /// Always action 0.
@@ -80,8 +93,9 @@ class NeuralPolicy final : public Policy {
   std::string name_;
 };
 
-/// Builds a policy from a --policy spec: hand | random | hold | nn:FILE. Throws std::invalid_argument
-/// on an unknown spec and PolicyFileError on a bad file or one for another n vs t.
-std::unique_ptr<Policy> make_policy(std::string_view spec, int keepers, int takers, int uniform);
+/// Builds a policy from a --policy spec: hand | random | hold | nn:FILE | sarsa:FILE. Throws std::invalid_argument
+/// on an unknown spec (or `options.learn` with a policy that cannot learn) and PolicyFileError on a bad file or one
+/// for another n vs t.
+std::unique_ptr<Policy> make_policy(std::string_view spec, int keepers, int takers, int uniform, const PolicyOptions& options = {});
 
 }  // namespace keepaway

@@ -1,6 +1,8 @@
 // Policy files: JSON parsing with a named fault for every way a file can be wrong, and exact serialisation.
 #include "keepaway_agent/policy_file.hpp"
 
+#include "keepaway_agent/file_text.hpp"
+
 #include <algorithm>
 #include <cmath>
 #include <fstream>
@@ -330,33 +332,11 @@ std::string policy_to_json(const PolicyFile& p) {
 }
 
 PolicyFile load_policy_file(const std::filesystem::path& path) {
-  const std::string source = path.string();
-  std::ifstream in(path, std::ios::binary);
-  if (!in) fail(source, "cannot open for reading");
-  std::ostringstream text;
-  text << in.rdbuf();
-  if (in.bad()) fail(source, "read error");
-  return parse_policy_json(text.str(), source);
+  return parse_policy_json(read_file_text(path), path.string());
 }
 
 void save_policy_file(const std::filesystem::path& path, const PolicyFile& policy) {
-  const std::string source = path.string();
-  const std::string text = policy_to_json(policy);
-  std::filesystem::path tmp = path;
-  tmp += ".tmp";
-  {
-    std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
-    if (!out) fail(source, "cannot open " + tmp.string() + " for writing");
-    out << text;
-    out.flush();
-    if (!out) fail(source, "write error");
-  }
-  std::error_code ec;
-  std::filesystem::rename(tmp, path, ec);
-  if (ec) {
-    std::filesystem::remove(tmp, ec);
-    fail(source, "cannot rename the temporary file into place");
-  }
+  write_file_atomically(path, policy_to_json(policy));
 }
 
 }  // namespace keepaway

@@ -1,12 +1,15 @@
 #!/usr/bin/env bash
 # Benchmarks keeper policies: N episodes each of 3v2 keepaway (classic set-up, synchronous mode) on minisim or any
 # rcssserver; prints a table (mean, std, 95 % CI, taken vs out) and writes it as CSV and a bar chart PNG.
-# Usage: scripts/benchmark_policies.sh [--episodes N|POLICY=N,...] [--policies hold,random,hand,nn:FILE]
-#          [--server-cmd CMD] [--server-arg TOKEN]... [--player-arg ARG]... [--matches M] [--out DIR] [--bin DIR] [--seed S]
+# Usage: scripts/benchmark_policies.sh [--episodes N|POLICY=N,...] [--policies hold,random,hand,nn:FILE,sarsa:FILE]
+#          [--server-cmd CMD] [--server-arg TOKEN]... [--player-arg ARG]... [--keeper-arg ARG]... [--matches M]
+#          [--out DIR] [--bin DIR] [--seed S]
 #   --episodes   one count for every policy, or per policy (hold=1000,random=1000,hand=500; a plain N in the list
 #                is the count of the policies not named)
 #   --server-arg a server token (e.g. server::synch_offset=60), given after the classic set-up so that it wins
 #   --player-arg an extra flag for every keepaway_player (e.g. --no-say); flags the script sets cannot be repeated
+#   --keeper-arg an extra flag for the keepers only (e.g. --learn, so that sarsa:FILE keepers learn as they play:
+#                each match continues from FILE and saves into it)
 #   --matches    split each policy's episodes over M matches (default 10): the players' see timers fall against
 #                each other as they join, which sets much of a match's mean, so one match is not a sample. The
 #                players join one after another with gaps of 1-3 thinks drawn from the match's seed (joins.tsv), so
@@ -17,17 +20,18 @@
 set -euo pipefail
 root="$(cd "$(dirname "$0")/.." && pwd)"
 episodes=500 policies=hold,random,hand server_cmd="" out="" bin="$root/build/bin" seed=1 matches=10
-server_args=() player_args=()
-usage() { sed -n '2,14p' "$0" | sed 's/^# \{0,1\}//'; }
+server_args=() player_args=() keeper_args=()
+usage() { sed -n '2,17p' "$0" | sed 's/^# \{0,1\}//'; }
 while (($#)); do
   case "$1" in
-    --episodes|--policies|--server-cmd|--server-arg|--player-arg|--matches|--out|--bin|--seed)
+    --episodes|--policies|--server-cmd|--server-arg|--player-arg|--keeper-arg|--matches|--out|--bin|--seed)
       (($# >= 2)) || { echo "benchmark_policies: $1 needs a value" >&2; usage >&2; exit 2; } ;;&
     --episodes) episodes=$2; shift 2 ;;
     --policies) policies=$2; shift 2 ;;
     --server-cmd) server_cmd=$2; shift 2 ;;
     --server-arg) server_args+=("$2"); shift 2 ;;
     --player-arg) player_args+=("$2"); shift 2 ;;
+    --keeper-arg) keeper_args+=("$2"); shift 2 ;;
     --out) out=$2; shift 2 ;;
     --bin) bin=$2; shift 2 ;;
     --seed) seed=$2; shift 2 ;;
@@ -121,7 +125,7 @@ run_match() {
     ((j < 4)) && chain+=(--signal-join "$work/join.$((j + 1)):${gaps[j]}")
     if ((j < 3)); then
       "$bin/keepaway_player" --role keeper --keepers 3 --takers 2 --port "$port" --team keepers --policy "$policy" \
-        --seed $((seed * 100 + j + 1)) --server-timeout-ms 4000 --log-level warn "${chain[@]}" "${player_args[@]}" \
+        --seed $((seed * 100 + j + 1)) --server-timeout-ms 4000 --log-level warn "${chain[@]}" "${player_args[@]}" "${keeper_args[@]}" \
         >"$work/${names[j]}.log" 2>&1 &
     else
       "$bin/keepaway_player" --role taker --keepers 3 --takers 2 --port "$port" --team takers \
@@ -179,7 +183,7 @@ csv="$out/benchmark.csv"
 echo "policy,episodes,mean_s,std_s,ci95_s,taken,out" >"$csv"
 printf 'policy\tepisodes_file\tcycle_s\n' >"$out/policies.tsv"
 for policy in "${list[@]}"; do
-  tag=$(echo "$policy" | sed 's/^nn:.*\//nn_/; s/[^A-Za-z0-9_.-]/_/g')
+  tag=$(echo "$policy" | sed -E 's/^(nn|sarsa):.*\//\1_/; s/[^A-Za-z0-9_.-]/_/g')
   echo "benchmark_policies: $policy, ${count[$policy]} episodes on $server_name ..." >&2
   t0=$(date +%s)
   run_policy "$policy" "$tag" "${count[$policy]}"
@@ -193,7 +197,8 @@ done
 
 echo
 extra_note=""
-((${#server_args[@]} + ${#player_args[@]})) && extra_note=" [${server_args[*]}${server_args[*]:+ }${player_args[*]}]"
+((${#server_args[@]} + ${#player_args[@]} + ${#keeper_args[@]})) &&
+  extra_note=" [${server_args[*]}${server_args[*]:+ }${player_args[*]}${player_args[*]:+ }${keeper_args[*]}]"
 echo "keeper policy benchmark: 3v2, 20 x 20, synchronous, $server_name ($(uname -m), $(nproc) cores)$extra_note"
 awk -F, 'NR == 1 { printf "%-24s %8s %8s %8s %9s %7s %7s\n", "policy", "episodes", "mean s", "std s", "95% CI", "taken", "out"; next }
   { printf "%-24s %8d %8.2f %8.2f %9s %7d %7d\n", $1, $2, $3, $4, "+/-" sprintf("%.2f", $5), $6, $7 }' "$csv"

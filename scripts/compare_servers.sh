@@ -2,21 +2,22 @@
 # Plays the same keepaway players and policies on minisim and on a real rcssserver and compares the episode durations
 # side by side: a table on stdout, compare_servers.csv and compare_servers.png (duration CDFs) in the out dir.
 # Usage: scripts/compare_servers.sh [--episodes N|POLICY=N,...] [--policies hold,random,hand] [--synch-offset 80]
-#          [--seed S] [--matches M] [--out DIR] [--rcssserver PATH] [--player-arg ARG]... [--server-arg TOKEN]... [--bin DIR]
+#          [--seed S] [--matches M] [--out DIR] [--rcssserver PATH] [--player-arg ARG]... [--keeper-arg ARG]... [--server-arg TOKEN]...
+#          [--bin DIR]
 #   --rcssserver   the real server (default: $RCSSSERVER); a path whose name starts with rcssserver, no spaces
 #   --synch-offset server::synch_offset for both servers (default 80, the classic set-up's); a --server-arg
 #                  server::synch_offset=N comes later and wins
-#   --episodes, --policies, --seed, --matches, --player-arg, --server-arg, --bin: as for scripts/benchmark_policies.sh, which
+#   --episodes, --policies, --seed, --matches, --player-arg, --keeper-arg, --server-arg, --bin: as for scripts/benchmark_policies.sh, which
 #   plays each server's matches (its outputs in DIR/minisim and DIR/rcssserver); scripts/compare_servers_report.py
 #   (Debian's /usr/bin/python3 with python3-numpy, python3-scipy, python3-matplotlib) writes the comparison.
 set -euo pipefail
 root="$(cd "$(dirname "$0")/.." && pwd)"
 episodes=500 policies=hold,random,hand synch_offset=80 seed=1 out="" rcss=${RCSSSERVER:-} bin=""
 pass=()
-usage() { sed -n '2,11p' "$0" | sed 's/^# \{0,1\}//'; }
+usage() { sed -n '2,12p' "$0" | sed 's/^# \{0,1\}//'; }
 while (($#)); do
   case "$1" in
-    --episodes|--policies|--synch-offset|--seed|--matches|--out|--rcssserver|--player-arg|--server-arg|--bin)
+    --episodes|--policies|--synch-offset|--seed|--matches|--out|--rcssserver|--player-arg|--keeper-arg|--server-arg|--bin)
       (($# >= 2)) || { echo "compare_servers: $1 needs a value" >&2; usage >&2; exit 2; } ;;&
     --episodes) episodes=$2; shift 2 ;;
     --policies) policies=$2; shift 2 ;;
@@ -25,7 +26,7 @@ while (($#)); do
     --out) out=$2; shift 2 ;;
     --rcssserver) rcss=$2; shift 2 ;;
     --bin) bin=$2; shift 2 ;;
-    --player-arg|--server-arg|--matches) pass+=("$1" "$2"); shift 2 ;;
+    --player-arg|--keeper-arg|--server-arg|--matches) pass+=("$1" "$2"); shift 2 ;;
     -h|--help) usage; exit 0 ;;
     *) echo "compare_servers: unknown argument '$1'" >&2; usage >&2; exit 2 ;;
   esac

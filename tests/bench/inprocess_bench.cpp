@@ -9,6 +9,7 @@
 
 #include "trainer/inprocess/in_process_evaluator.hpp"
 #include "trainer/inprocess/in_process_match.hpp"
+#include "trainer/inprocess/keepaway_env.hpp"
 #include "trainer/policy_export.hpp"
 #include "trainer/process_evaluator.hpp"
 
@@ -97,3 +98,18 @@ void BM_ProcessEvaluator(benchmark::State& state) {
 BENCHMARK(BM_ProcessEvaluator)->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond)->UseRealTime()->Iterations(2);
 
 }  // namespace
+
+// KeepawayEnv (the C++ environment the Python package wraps): SMDP steps per second with uniformly random actions,
+// episodes started by reset() as they end; the baseline for the Python binding's overhead per step.
+void BM_KeepawayEnvSteps(benchmark::State& state) {
+  trainer::inprocess::KeepawayEnv env(trainer::inprocess::EnvOptions{});
+  std::mt19937_64 rng(3);
+  std::uint64_t seed = 1;
+  (void)env.reset(seed);
+  for (auto _ : state) {
+    const auto r = env.step(static_cast<int>(rng() % 3));
+    if (r.terminated || r.truncated) (void)env.reset(++seed);
+  }
+  state.counters["steps_per_s"] = benchmark::Counter(static_cast<double>(state.iterations()), benchmark::Counter::kIsRate);
+}
+BENCHMARK(BM_KeepawayEnvSteps)->Unit(benchmark::kMicrosecond)->UseRealTime()->MinTime(5.0);

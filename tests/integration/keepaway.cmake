@@ -2,7 +2,7 @@
 if(TARGET minisim AND TARGET keepaway_player)
   ka_add_test(keepaway_integration_test
     SOURCES ${CMAKE_CURRENT_LIST_DIR}/keepaway/match_test.cpp
-    LIBS ka_options)
+    LIBS ka_options nlohmann_json::nlohmann_json)
   add_dependencies(keepaway_integration_test minisim keepaway_player)
   ka_add_test(keepaway_player_cli_test
     SOURCES ${CMAKE_CURRENT_LIST_DIR}/keepaway/player_cli_test.cpp

@@ -1,6 +1,7 @@
 # pytest tests of the Python package keepaway: the Gymnasium contract, seeding, errors, and evaluate() against
 # build/bin/evaluate_policy. Run: PYTHONPATH=build/python KA_BIN_DIR=build/bin /usr/bin/python3 -m pytest tests/python
 import csv
+import json
 import os
 import subprocess
 
@@ -138,3 +139,34 @@ def test_evaluate_errors():
         keepaway.evaluate("hand", episodes=0)
     with pytest.raises(ValueError):
         keepaway.evaluate("hand", episodes=5, join_cycles="often")
+
+
+def test_learn_sarsa_then_play_the_weights(tmp_path):
+    weights = tmp_path / "w.json"
+    hours, durations = keepaway.learn_sarsa(weights, hours=0.05, seed=3)
+    assert hours.shape == durations.shape and hours.size > 5
+    assert np.all(np.diff(hours) > 0) and hours[-1] >= 0.05
+    np.testing.assert_allclose(np.cumsum(durations) / 3600.0, hours, rtol=1e-9)
+    with open(weights) as f:
+        doc = json.load(f)
+    assert doc["format"] == "keepaway-sarsa-weights" and len(doc["tables"]) == 3
+    # The same run again from a fresh file is the same run.
+    again = keepaway.learn_sarsa(tmp_path / "v.json", hours=0.05, seed=3)
+    np.testing.assert_array_equal(again[1], durations)
+    # Greedy play from the file, for every keeper and for the learner's teammates.
+    assert keepaway.evaluate("sarsa:" + str(weights), episodes=10, seed=1).shape == (10,)
+    env = keepaway.KeepawayEnv(others="sarsa:" + str(weights), seed=4)
+    _, rewards, terminated, truncated = play(env, 4, 1)
+    assert terminated or truncated
+    env.close()
+
+
+def test_learn_sarsa_errors(tmp_path):
+    with pytest.raises(ValueError, match="hours"):
+        keepaway.learn_sarsa(tmp_path / "w.json", hours=0)
+    bad = tmp_path / "bad.json"
+    bad.write_text('{"format": "keepaway-policy"}')
+    with pytest.raises(RuntimeError, match="nn:FILE"):
+        keepaway.learn_sarsa(bad, hours=0.01)
+    with pytest.raises(RuntimeError, match="does not exist"):
+        keepaway.evaluate("sarsa:" + str(tmp_path / "none.json"), episodes=5)

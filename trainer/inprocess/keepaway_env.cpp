@@ -1,6 +1,7 @@
 // KeepawayEnv: the learner's policy hands each decision to the caller; the match runs on a helper thread in turns.
 #include "trainer/inprocess/keepaway_env.hpp"
 
+#include <algorithm>
 #include <condition_variable>
 #include <mutex>
 #include <span>
@@ -23,10 +24,14 @@ struct KeepawayEnv::Shared {
   Event event = Event::kNone;
   std::vector<double> features;  ///< of the last decision
   int cycle = -1;                ///< cycle of the event
+  int decider = 0;               ///< the keeper a decision is for
   int action = 0;                ///< the caller's answer to a decision
   std::string error;
   bool pending = false;          ///< caller side: a decision waits for step()
+  bool in_flight = false;        ///< caller side: step_async() handed over, step_wait() not yet called
+  bool resetting = false;        ///< caller side: reset_async() started the match, reset_wait() not yet called
   int last_cycle = -1;           ///< caller side: cycle of the previous decision
+  std::vector<int> last_cycle_of;  ///< caller side: per uniform number, cycle of its previous decision (-1: none)
   std::thread thread;
 
   // Match thread only.
@@ -52,11 +57,14 @@ struct KeepawayEnv::Shared {
   }
   /// Caller: let the match thread run until its next event.
   Event resume() {
+    release();
+    return wait_event();
+  }
+  /// Caller: let the match thread run; wait_event() waits for its next event.
+  void release() {
     std::unique_lock lock(m);
     caller_turn = false;
     cv.notify_all();
-    cv.wait(lock, [&] { return caller_turn; });
-    return event;
   }
   /// Match thread: report an episode end not reported yet; false when aborted.
   bool report_episode_end() {
@@ -74,11 +82,12 @@ using Shared = KeepawayEnv::Shared;
 /// The learner's policy: each choice comes from the caller of KeepawayEnv::step.
 class ExternalPolicy final : public keepaway::Policy {
  public:
-  explicit ExternalPolicy(std::shared_ptr<Shared> shared) : shared_(std::move(shared)) {}
+  ExternalPolicy(std::shared_ptr<Shared> shared, int unum) : shared_(std::move(shared)), unum_(unum) {}
   int choose(std::span<const double> features, std::mt19937_64&) override {
     Shared& s = *shared_;
     if (s.abort || !s.report_episode_end()) return 0;
     s.features.assign(features.begin(), features.end());
+    s.decider = unum_;
     if (!s.hand_over(Shared::Event::kDecision, s.match->server().simulation().state().time)) return 0;
     return s.action;
   }
@@ -86,6 +95,7 @@ class ExternalPolicy final : public keepaway::Policy {
 
  private:
   std::shared_ptr<Shared> shared_;
+  int unum_;
 };
 
 void run_match(std::shared_ptr<Shared> shared, MatchOptions options, long cap) {
@@ -112,6 +122,7 @@ void run_match(std::shared_ptr<Shared> shared, MatchOptions options, long cap) {
     }
   } catch (const std::exception& e) {
     std::unique_lock lock(s.m);
+    s.match = nullptr;
     s.error = e.what();
     s.event = Shared::Event::kFailed;
     s.caller_turn = true;
@@ -124,8 +135,11 @@ void run_match(std::shared_ptr<Shared> shared, MatchOptions options, long cap) {
 }  // namespace
 
 KeepawayEnv::KeepawayEnv(EnvOptions options) : options_(std::move(options)) {
-  if (options_.learner_unum < 1 || options_.learner_unum > options_.setup.keepers) {
-    throw std::invalid_argument("learner_unum must be in 1..keepers");
+  learners_ = options_.learners.empty() ? std::vector<int>{options_.learner_unum} : options_.learners;
+  std::sort(learners_.begin(), learners_.end());
+  for (std::size_t i = 0; i < learners_.size(); ++i) {
+    if (learners_[i] < 1 || learners_[i] > options_.setup.keepers) throw std::invalid_argument("learners must be in 1..keepers");
+    if (i > 0 && learners_[i] == learners_[i - 1]) throw std::invalid_argument("a learner is named twice");
   }
   if (options_.max_episode_cycles < 1) throw std::invalid_argument("max_episode_cycles must be >= 1");
   (void)build_match_params(options_.setup);
@@ -148,46 +162,111 @@ void KeepawayEnv::stop_match() {
 
 int KeepawayEnv::decision_cycle() const { return shared_ && shared_->pending ? shared_->last_cycle : -1; }
 
+int KeepawayEnv::decider() const { return shared_ && shared_->pending ? shared_->decider : 0; }
+
+EnvFrame KeepawayEnv::frame() const {
+  // The caller's turn: the match thread waits, so its state can be read.
+  if (!shared_ || shared_->in_flight || shared_->resetting || !shared_->match) throw std::logic_error("KeepawayEnv::frame without a match (call reset())");
+  const auto& sim = shared_->match->server().simulation();
+  const auto& st = sim.state();
+  EnvFrame f;
+  f.cycle = st.time;
+  f.ball_x = st.ball.pos.x;
+  f.ball_y = st.ball.pos.y;
+  f.region_length_m = shared_->match->params().server.keepaway_length;
+  f.region_width_m = shared_->match->params().server.keepaway_width;
+  for (const auto& p : st.players) {
+    if (!p.enabled) continue;
+    f.players.push_back({p.side == minisim::Side::kLeft, p.unum, p.pos.x, p.pos.y, p.body_deg});
+  }
+  return f;
+}
+
 std::vector<double> KeepawayEnv::reset(std::uint64_t seed) {
+  reset_async(seed);
+  return reset_wait();
+}
+
+void KeepawayEnv::reset_async(std::uint64_t seed) {
   stop_match();
+  reset_seed_ = seed;
   shared_ = std::make_shared<Shared>();
   MatchOptions mo;
   mo.setup = options_.setup;
   mo.setup.seed = seed;
   const KeeperPolicyFactory others = options_.other_keepers;
-  const int learner = options_.learner_unum, k = options_.setup.keepers, t = options_.setup.takers;
+  const std::vector<int> learners = learners_;
+  const int k = options_.setup.keepers, t = options_.setup.takers;
   std::weak_ptr<Shared> weak = shared_;
-  mo.keeper_policy = [weak, others, learner, k, t](int unum) -> std::unique_ptr<keepaway::Policy> {
-    if (unum == learner) return std::make_unique<ExternalPolicy>(weak.lock());
+  mo.keeper_policy = [weak, others, learners, k, t](int unum) -> std::unique_ptr<keepaway::Policy> {
+    if (std::binary_search(learners.begin(), learners.end(), unum)) return std::make_unique<ExternalPolicy>(weak.lock(), unum);
     if (others) return others(unum);
     return std::make_unique<keepaway::HandCodedPolicy>(k, t);
   };
   shared_->thread = std::thread(run_match, shared_, std::move(mo), options_.max_episode_cycles);
+  shared_->resetting = true;
+}
+
+std::vector<double> KeepawayEnv::reset_wait() {
+  if (!shared_ || !shared_->resetting) throw std::logic_error("KeepawayEnv::reset_wait without a reset_async");
+  shared_->resetting = false;
   for (Shared::Event e = shared_->wait_event();; e = shared_->resume()) {
-    if (e == Shared::Event::kFailed) throw std::runtime_error("keepaway env (seed " + std::to_string(seed) + "): " + shared_->error);
+    if (e == Shared::Event::kFailed) {
+      throw std::runtime_error("keepaway env (seed " + std::to_string(reset_seed_) + "): " + shared_->error);
+    }
     if (e == Shared::Event::kDecision) break;
   }
   shared_->pending = true;
   shared_->last_cycle = shared_->cycle;
+  shared_->last_cycle_of.assign(static_cast<std::size_t>(options_.setup.keepers + 1), -1);
+  shared_->last_cycle_of[static_cast<std::size_t>(shared_->decider)] = shared_->cycle;
   return shared_->features;
 }
 
 StepResult KeepawayEnv::step(int action) {
-  if (!shared_ || !shared_->pending) throw std::logic_error("KeepawayEnv::step without a pending decision: call reset()");
+  step_async(action);
+  return step_wait();
+}
+
+void KeepawayEnv::step_async(int action) {
+  if (!shared_ || !shared_->pending || shared_->in_flight) {
+    throw std::logic_error("KeepawayEnv::step without a pending decision: call reset()");
+  }
   if (action < 0 || action >= action_count()) {
     throw std::out_of_range("action " + std::to_string(action) + " is out of range (allowed: 0.." +
                             std::to_string(action_count() - 1) + ")");
   }
+  shared_->action = action;
+  shared_->in_flight = true;
+  shared_->release();
+}
+
+StepResult KeepawayEnv::step_wait() {
+  if (!shared_ || !shared_->in_flight) throw std::logic_error("KeepawayEnv::step_wait without a step_async");
   Shared& s = *shared_;
-  s.action = action;
-  const Shared::Event e = s.resume();
-  if (e == Shared::Event::kFailed) throw std::runtime_error("keepaway env: " + s.error);
+  const Shared::Event e = s.wait_event();
+  s.in_flight = false;
+  if (e == Shared::Event::kFailed) {
+    s.pending = false;
+    throw std::runtime_error("keepaway env: " + s.error);
+  }
   StepResult r;
-  r.reward = (s.cycle - s.last_cycle) * cycle_s_;
   r.observation = s.features;
   r.terminated = e == Shared::Event::kEpisodeEnd;
   r.truncated = e == Shared::Event::kTruncated;
   s.pending = e == Shared::Event::kDecision;
+  if (s.pending) {
+    r.decider = s.decider;
+    int& last = s.last_cycle_of[static_cast<std::size_t>(s.decider)];
+    if (last >= 0) r.rewards.emplace_back(s.decider, (s.cycle - last) * cycle_s_);
+    last = s.cycle;
+  } else {
+    for (int u : learners_) {
+      const int last = s.last_cycle_of[static_cast<std::size_t>(u)];
+      if (last >= 0) r.rewards.emplace_back(u, (s.cycle - last) * cycle_s_);
+    }
+  }
+  for (const auto& [u, x] : r.rewards) r.reward += x;
   s.last_cycle = s.cycle;
   return r;
 }

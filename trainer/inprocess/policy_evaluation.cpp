@@ -21,7 +21,7 @@ void validate(const PolicyEvaluation& e) {
   need(e.keepers >= 2 && e.keepers <= 11, "keepers must be in 2..11, got " + std::to_string(e.keepers));
   need(e.takers >= 1 && e.takers <= 11, "takers must be in 1..11, got " + std::to_string(e.takers));
   (void)keepaway::parse_join_cycles(keepaway::join_cycles_name(e.join_cycles));
-  (void)keepaway::make_policy(e.policy, e.keepers, e.takers, 1);
+  if (!e.keeper_policy) (void)keepaway::make_policy(e.policy, e.keepers, e.takers, 1);
   MatchSetup probe;
   probe.keepers = e.keepers;
   probe.takers = e.takers;
@@ -42,7 +42,11 @@ std::vector<double> evaluate_policy_durations(const PolicyEvaluation& e) {
     mo.join_cycles = e.join_cycles;
     const std::string spec = e.policy;
     const int k = e.keepers, t = e.takers;
-    mo.keeper_policy = [spec, k, t](int unum) { return keepaway::make_policy(spec, k, t, unum); };
+    if (e.keeper_policy) {
+      mo.keeper_policy = e.keeper_policy;
+    } else {
+      mo.keeper_policy = [spec, k, t](int unum) { return keepaway::make_policy(spec, k, t, unum); };
+    }
     const int n = std::min(e.episodes_per_match, e.episodes - static_cast<int>(m) * e.episodes_per_match);
     durations[m] = play_episode_durations_s(std::move(mo), n);
   });

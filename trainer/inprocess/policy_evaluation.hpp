@@ -6,13 +6,15 @@
 #include <vector>
 
 #include "keepaway_agent/join_gaps.hpp"
+#include "trainer/inprocess/in_process_match.hpp"
 
 namespace trainer::inprocess {
 
 /// One policy's evaluation: `episodes` episodes in matches of `episodes_per_match` (the last one the rest), match m
 /// seeded from `seed` and m alone, so a result does not depend on `jobs`.
 struct PolicyEvaluation {
-  std::string policy = "hand";             ///< keepaway::make_policy spec: hand, random, hold, nn:FILE
+  std::string policy = "hand";             ///< keepaway::make_policy spec: hand, random, hold, nn:FILE, sarsa:FILE
+  KeeperPolicyFactory keeper_policy;       ///< when set, builds the keepers' policies instead (`policy` names it)
   int episodes = 1000;
   int episodes_per_match = 50;
   int join_cycles = keepaway::kSeededJoinGaps;  ///< gaps between joins, or seeded per match

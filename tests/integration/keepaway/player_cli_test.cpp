@@ -39,7 +39,10 @@ TEST(KeepawayPlayerCli, BadValuesAreNamedAndExitTwo) {
                                                                 {"--signal-join", "file:0"},
                                                                 {"--role", "goalie"},
                                                                 {"--log-level", "loud"},
-                                                                {"--policy", "nn:/nonexistent.json"}}) {
+                                                                {"--policy", "nn:/nonexistent.json"},
+                                                                {"--policy", "sarsa:/nonexistent.json"},
+                                                                {"--learn", "--policy=hand"},
+                                                                {"--save-every", "0"}}) {
     const PlayerRun r = player(bad);
     EXPECT_EQ(r.status, 2) << bad[0] << " " << bad[1] << ": " << r.output;
     EXPECT_NE(r.output.find(bad[0]), std::string::npos) << r.output;

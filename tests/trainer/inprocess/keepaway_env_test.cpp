@@ -111,5 +111,67 @@ TEST(KeepawayEnv, TruncatesAtTheCycleCap) {
   EXPECT_GT(truncated, 0);
 }
 
+TEST(KeepawayEnv, EveryKeeperLearnsAtOnceWithRewardsPerKeeper) {
+  EnvOptions o;
+  o.learners = {3, 1, 2};
+  KeepawayEnv env(o);
+  EXPECT_EQ(env.learners(), (std::vector<int>{1, 2, 3}));
+  env.reset(4);
+  std::vector<int> last(4, -1);
+  last[static_cast<std::size_t>(env.decider())] = env.decision_cycle();
+  StepResult r;
+  int steps = 0;
+  do {
+    const int cycle_before = env.decision_cycle();
+    r = env.step(steps % 3);
+    if (!r.terminated && !r.truncated) {
+      ASSERT_GE(r.decider, 1);
+      ASSERT_LE(r.decider, 3);
+      const int prev = last[static_cast<std::size_t>(r.decider)];
+      if (prev >= 0) {
+        ASSERT_EQ(r.rewards.size(), 1u);
+        EXPECT_NEAR(r.rewards[0].second, (env.decision_cycle() - prev) * 0.1, 1e-9);
+      } else {
+        EXPECT_TRUE(r.rewards.empty());  // the keeper's first decision of the episode ends no SMDP step
+      }
+      EXPECT_GE(env.decision_cycle(), cycle_before);
+      last[static_cast<std::size_t>(r.decider)] = env.decision_cycle();
+    }
+  } while (!r.terminated && !r.truncated && ++steps < 2000);
+  ASSERT_TRUE(r.terminated);
+  int decided = 0;
+  for (int u = 1; u <= 3; ++u) decided += last[static_cast<std::size_t>(u)] >= 0;
+  EXPECT_EQ(static_cast<int>(r.rewards.size()), decided);  // every keeper that decided gets its last reward
+  EXPECT_EQ(r.decider, 0);
+  EXPECT_THROW(KeepawayEnv(EnvOptions{.learners = {1, 1}}), std::invalid_argument);
+  EXPECT_THROW(KeepawayEnv(EnvOptions{.learners = {4}}), std::invalid_argument);
+}
+
+TEST(KeepawayEnv, FrameAndTheTwoHalvesOfStep) {
+  KeepawayEnv env(EnvOptions{});
+  EXPECT_THROW(env.frame(), std::logic_error);
+  env.reset_async(2);
+  EXPECT_THROW(env.frame(), std::logic_error);  // the match runs
+  const auto obs = env.reset_wait();
+  EnvFrame f = env.frame();
+  EXPECT_EQ(f.players.size(), 5u);
+  EXPECT_EQ(f.cycle, env.decision_cycle());
+  EXPECT_LT(std::abs(f.ball_x), f.region_length_m / 2);
+  EXPECT_DOUBLE_EQ(f.region_width_m, 20.0);
+  // The same episode by step() and by step_async() + step_wait().
+  KeepawayEnv other(EnvOptions{});
+  EXPECT_EQ(other.reset(2), obs);
+  for (int i = 0; i < 5; ++i) {
+    env.step_async(0);
+    EXPECT_THROW(env.step_async(0), std::logic_error);
+    const StepResult a = env.step_wait();
+    const StepResult b = other.step(0);
+    EXPECT_EQ(a.observation, b.observation);
+    EXPECT_EQ(a.reward, b.reward);
+    if (a.terminated) break;
+  }
+  EXPECT_THROW(env.step_wait(), std::logic_error);
+}
+
 }  // namespace
 }  // namespace trainer::inprocess

@@ -1,0 +1,16 @@
+// Whole-file text I/O for the agents' JSON files (policies, Sarsa weights): read, and write through a temporary
+// file renamed into place, so a reader never sees half a file. Errors are PolicyFileErrors naming the file.
+#pragma once
+
+#include <filesystem>
+#include <string>
+#include <string_view>
+
+namespace keepaway {
+
+/// The file's bytes; throws PolicyFileError when it cannot be opened or read.
+std::string read_file_text(const std::filesystem::path& path);
+/// Writes `text` to `path`.tmp and renames it to `path`; throws PolicyFileError on any failure (nothing is left).
+void write_file_atomically(const std::filesystem::path& path, std::string_view text);
+
+}  // namespace keepaway
