@@ -1,4 +1,4 @@
-# Keepaway suite: rcss_client, keepaway_agent, minisim, trainer (see ../shared/DESIGN.md for the layout).
+# Keepaway suite: rcss_client, keepaway_agent, minisim, trainer, render (see ../shared/DESIGN.md for the layout).
 cmake_minimum_required(VERSION 3.22)
 project(keepaway_suite VERSION 0.1.0 LANGUAGES CXX)
 
@@ -55,6 +55,7 @@ add_subdirectory(rcss_client)
 add_subdirectory(minisim)
 add_subdirectory(keepaway_agent)
 add_subdirectory(trainer)
+add_subdirectory(render)
 if(KA_BUILD_PYTHON)
   add_subdirectory(python)
 endif()

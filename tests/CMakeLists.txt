@@ -15,6 +15,7 @@ add_subdirectory(rcss_client)
 add_subdirectory(minisim)
 add_subdirectory(keepaway_agent)
 add_subdirectory(trainer)
+add_subdirectory(render)
 add_subdirectory(integration)
 # The report of scripts/compare_servers.sh on synthetic episode logs (no server); needs Debian's python3-scipy etc. (setup.sh).
 add_test(NAME compare_servers_report_test

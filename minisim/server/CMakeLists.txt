@@ -3,6 +3,8 @@ add_library(minisim_server
   command_parser.cpp
   encoders.cpp
   game_log_writer.cpp
+  show_text.cpp
+  monitor_commands.cpp
   server.cpp
   synch_schedule.cpp
   server_config.cpp

@@ -1,5 +1,5 @@
-// The .rcg writer laid out as rcssserver 15.0.1's Logger, InitSenderLoggerV4/V5, DispSenderLoggerV4 and
-// SerializerMonitorStdv3/v4 write it: fixed precisions (0.0001 m, 0.001 deg) printed as %g, hex player states.
+// The .rcg writer laid out as rcssserver 15.0.1's Logger, InitSenderLoggerV4/V5 and DispSenderLoggerV4 write it; the
+// show lines come from show_text.hpp.
 #include "minisim/server/game_log_writer.hpp"
 
 #include <spdlog/logger.h>
@@ -14,6 +14,7 @@
 
 #include "minisim/core/simulation.hpp"
 #include "minisim/server/param_messages.hpp"
+#include "minisim/server/show_text.hpp"
 #include "rcss_client/protocol/format_g.hpp"
 
 namespace minisim::server {
@@ -21,15 +22,6 @@ namespace {
 
 namespace rp = rcss::protocol;
 
-constexpr double kPosPrec = 0.0001;  ///< rcssserver's SerializerMonitorStdv3::PREC (m, m/cycle)
-constexpr double kDegPrec = 0.001;   ///< DPREC (deg)
-constexpr int kPlayersPerSide = 11;
-constexpr double kPitchWidth = 68.0; ///< ServerParam::PITCH_WIDTH (m): disabled players wait 3 m beyond the side line
-
-// rcssserver's PlayerState bits (types.h) that minisim's state carries.
-constexpr unsigned kStand = 0x1, kKick = 0x2, kKickFault = 0x4, kGoalie = 0x8;
-constexpr unsigned kBallToPlayer = 0x40, kBallCollide = 0x400, kPlayerCollide = 0x800, kTackle = 0x1000;
-constexpr unsigned kPostCollide = 0x10000;
 
 std::string joined(const std::string& dir, std::string_view name) {
   if (dir.empty()) return std::string(name);
@@ -48,56 +40,6 @@ std::string team_name_score(std::string_view left, int left_score, std::string_v
     return name.empty() ? std::string("null") : std::string(name) + "_" + std::to_string(score);
   };
   return one(left, left_score) + "-vs-" + one(right, right_score);
-}
-
-void num(std::string& out, double v) {
-  out += ' ';
-  rp::append_g6(out, v);
-}
-
-/// rcssserver's Quantize(v, q) = rint(v / q) * q, printed as an ostream prints a double (%g).
-void quantized(std::string& out, double v, double q) { num(out, std::rint(v / q) * q); }
-
-void integer(std::string& out, int v) {
-  char buf[16];
-  out += ' ';
-  out.append(buf, std::to_chars(buf, buf + sizeof buf, v).ptr);
-}
-
-/// std::hex << std::showbase: "0x1", and "0" for zero.
-void hex_state(std::string& out, unsigned v) {
-  out += ' ';
-  if (v == 0) {
-    out += '0';
-    return;
-  }
-  char buf[16];
-  out += "0x";
-  out.append(buf, std::to_chars(buf, buf + sizeof buf, v, 16).ptr);
-}
-
-char side_char(Side s) { return s == Side::kRight ? 'r' : 'l'; }
-
-unsigned state_bits(const PlayerState& p, int time) {
-  if (!p.enabled) return 0;
-  unsigned s = kStand;
-  if (p.goalie) s |= kGoalie;
-  if (p.kicked) s |= kKick;
-  if (p.kick_fault) s |= kKickFault;
-  if (p.tackled || (p.tackle_until > 0 && time <= p.tackle_until)) s |= kTackle;
-  if (p.collided_ball) s |= kBallToPlayer | kBallCollide;
-  if (p.collided_player) s |= kPlayerCollide;
-  if (p.collided_post) s |= kPostCollide;
-  return s;
-}
-
-double view_angle_deg(const ServerParams& sp, ViewWidth w) {
-  switch (w) {
-    case ViewWidth::kNarrow: return sp.visible_angle * 0.5;
-    case ViewWidth::kWide: return sp.visible_angle * 2.0;
-    case ViewWidth::kNormal: break;
-  }
-  return sp.visible_angle;
 }
 
 void check_version(const ServerParams& sp) {
@@ -196,75 +138,10 @@ void GameLogWriter::write_cycle(const Simulation& sim) {
 }
 
 void GameLogWriter::write_show(const Simulation& sim) {
-  const WorldState& st = sim.state();
-  const ServerParams& sp = params_.server;
-  std::array<const PlayerState*, 2 * kPlayersPerSide> slots{};
-  for (const PlayerState& p : st.players)
-    if (p.unum >= 1 && p.unum <= kPlayersPerSide && p.side != Side::kNeutral)
-      slots[static_cast<std::size_t>((p.side == Side::kRight ? kPlayersPerSide : 0) + p.unum - 1)] = &p;
-
-  std::string& o = line_;
-  o.clear();
-  o += "(show ";
-  o += std::to_string(st.time);
-  o += " ((b)";
-  quantized(o, st.ball.pos.x, kPosPrec);
-  quantized(o, st.ball.pos.y, kPosPrec);
-  quantized(o, st.ball.vel.x, kPosPrec);
-  quantized(o, st.ball.vel.y, kPosPrec);
-  o += ')';
-  for (std::size_t i = 0; i < slots.size(); ++i) {
-    const Side side = i < kPlayersPerSide ? Side::kLeft : Side::kRight;
-    const int unum = static_cast<int>(i % kPlayersPerSide) + 1;
-    const PlayerState* p = slots[i];
-    const bool enabled = p && p->enabled;
-    o += " ((";
-    o += side_char(side);
-    integer(o, unum);
-    o += ')';
-    integer(o, p ? p->type : 0);
-    hex_state(o, p ? state_bits(*p, st.time) : 0u);
-    if (enabled) {
-      quantized(o, p->pos.x, kPosPrec);
-      quantized(o, p->pos.y, kPosPrec);
-      quantized(o, p->vel.x, kPosPrec);
-      quantized(o, p->vel.y, kPosPrec);
-    } else {  // rcssserver parks players that are not connected beside the pitch, still
-      quantized(o, -unum * 3.0 * (side == Side::kLeft ? 1.0 : -1.0), kPosPrec);
-      quantized(o, -kPitchWidth / 2.0 - 3.0, kPosPrec);
-      num(o, 0.0);
-      num(o, 0.0);
-    }
-    quantized(o, p ? p->body_deg : 0.0, kDegPrec);
-    quantized(o, p ? p->neck_deg : 0.0, kDegPrec);
-    if (enabled && p->pointing && p->arm_expires_at > st.time) {
-      quantized(o, p->point_target.x, kPosPrec);
-      quantized(o, p->point_target.y, kPosPrec);
-    }
-    o += " (v ";
-    o += p && p->view_quality == ViewQuality::kLow ? 'l' : 'h';
-    quantized(o, view_angle_deg(sp, p ? p->view_width : ViewWidth::kNormal), kDegPrec);
-    o += ") (s";
-    num(o, p ? p->stamina : sp.stamina_max);
-    num(o, p ? p->effort : sp.effort_init);
-    num(o, p ? p->recovery : sp.recover_init);
-    if (sp.game_log_version >= 5) num(o, p ? p->capacity : sp.stamina_capacity);
-    o += ')';
-    if (enabled && p->focus_side != Side::kNeutral) {
-      o += " (f ";
-      o += side_char(p->focus_side);
-      integer(o, p->focus_unum);
-      o += ')';
-    }
-    const CommandCounts c = p ? p->counts : CommandCounts{};
-    o += " (c";
-    for (int v : {c.kick, c.dash, c.turn, c.catch_, c.move, c.turn_neck, c.change_view, c.say, c.tackle, c.pointto,
-                  c.attentionto})
-      integer(o, v);
-    o += "))";
-  }
-  o += ")\n";
-  out_->write(o.data(), static_cast<std::streamsize>(o.size()));
+  line_.clear();
+  append_show(line_, sim, params_.server, ShowFormat{false, params_.server.game_log_version >= 5});
+  line_ += '\n';
+  out_->write(line_.data(), static_cast<std::streamsize>(line_.size()));
 }
 
 std::string GameLogWriter::finish(const Simulation& sim) {

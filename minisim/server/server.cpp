@@ -1,6 +1,9 @@
 // Server: sessions, handshake, command routing and the per-cycle rules of real-time and synchronous mode.
 #include "minisim/server/server.hpp"
 
+#include "minisim/server/monitor_commands.hpp"
+#include "minisim/server/show_text.hpp"
+
 #include <spdlog/logger.h>
 #include <spdlog/sinks/null_sink.h>
 
@@ -37,6 +40,8 @@ std::optional<Target> to_core(const cmd::ClientCommand& c) {
 std::string side_text(Side s) { return s == Side::kRight ? "r" : "l"; }
 
 constexpr int kMaxVersion = 19;
+constexpr int kMonitorParamVersion = 15;  // the parameter set monitors get: all of rcssserver 15.0.1's
+constexpr int kMaxMonitors = 32;          // rcssserver's max_monitors is -1 (no limit); a flood of inits stops here
 constexpr int kMinVersion = 12;
 
 }  // namespace
@@ -74,8 +79,19 @@ void Server::drop(ClientId client) {
 
 void Server::receive(ClientKind kind, ClientId client, std::string_view datagram, std::int64_t now_ms) {
   ++stats_.datagrams_in;
+  if (std::any_of(monitors_.begin(), monitors_.end(), [&](const Monitor& m) { return m.client == client; })) {
+    handle_monitor(client, datagram);
+    return;
+  }
   auto it = sessions_.find(client);
   if (it == sessions_.end()) {
+    // A monitor connects to the player port with (dispinit ...); it is not a player and is never waited for.
+    if (kind == ClientKind::kPlayer) {
+      if (const auto version = mon::parse_dispinit(datagram)) {
+        handle_monitor_init(client, *version);
+        return;
+      }
+    }
     // rcssserver reads its sockets only while it waits for (done)s: an init sent during its 50 ms pause before a
     // think is read after that think went out, so the newcomer's see timer starts with the next cycle's ticks.
     // The first player to join an empty server is read likewise, after a think that went to nobody.
@@ -107,6 +123,80 @@ void Server::receive(ClientKind kind, ClientId client, std::string_view datagram
     else handle_coach(client, s, c);
   }
   (void)now_ms;
+}
+
+// rcssserver 15.0.1 serves monitor protocols 1-4 (1 and 2 binary); minisim the text ones, 3 and 4, and refuses the
+// others as 15.0.1 refuses 5 and later.
+void Server::handle_monitor_init(ClientId client, int version) {
+  if (static_cast<int>(monitors_.size()) >= kMaxMonitors) {
+    send(client, "(error no_more_monitor)");
+    outbox_.drop(client);
+    return;
+  }
+  if (version != 3 && version != 4) {
+    log_->warn("monitor client {}: protocol version {} is not served (3 and 4 are)", client, version);
+    send(client, "(error illegal_client_version)");
+    outbox_.drop(client);
+    return;
+  }
+  monitors_.push_back({client, version});
+  log_->info("a new (v{}) monitor connected (client {})", version, client);
+  // Monitors get every server parameter of 15.0.1, as its game log does (InitSenderCommonV8, client version 999).
+  send(client, server_param_log_text(params_.server));
+  send(client, player_param_text(params_.player, kMonitorParamVersion));
+  for (const auto& t : params_.types) send(client, player_type_text(t, kMonitorParamVersion));
+}
+
+void Server::handle_monitor(ClientId client, std::string_view datagram) {
+  const int time = sim_->state().time;
+  auto reply = [&](std::string_view text) { send(client, mon::msg_text(time, 1, text)); };
+  const mon::Command c = mon::parse_command(datagram);
+  if (std::holds_alternative<mon::Bye>(c)) {
+    std::erase_if(monitors_, [&](const Monitor& m) { return m.client == client; });
+    outbox_.drop(client);
+    log_->info("monitor client {} said dispbye", client);
+  } else if (std::holds_alternative<mon::Start>(c)) {
+    start_requested_ = true;
+    try_start(0, false);
+  } else if (const auto* mp = std::get_if<mon::MovePlayer>(&c); mp && mp->side != 1 && mp->side != -1) {
+    log_->warn("monitor client {}: dispplayer side {} is neither 1 (left) nor -1 (right); ignored", client, mp->side);
+  } else if (const auto* d = std::get_if<mon::Discard>(&c); d && d->side != 1 && d->side != -1) {
+    log_->warn("monitor client {}: dispdiscard side {} is neither 1 (left) nor -1 (right); ignored", client, d->side);
+  } else if (const auto* mp = std::get_if<mon::MovePlayer>(&c)) {
+    TrainerCommand move = cmd::MovePlayer{std::string(sim_->team_name(mp->side < 0 ? Side::kRight : Side::kLeft)), mp->unum,
+                                          {mp->x_m, mp->y_m}, mp->body_deg, Vec2{0.0, 0.0}};
+    if (!apply_trainer(move)) log_->warn("monitor client {}: dispplayer {} {}: no such player", client, mp->side, mp->unum);
+  } else if (const auto* d = std::get_if<mon::Discard>(&c)) {
+    const auto id = sim_->find_player(d->side < 0 ? Side::kRight : Side::kLeft, d->unum);
+    if (id) {
+      sim_->remove_player(*id);
+      pending_[*id].commands.clear();
+      log_->info("monitor client {} discarded player {} {}", client, d->side, d->unum);
+    }
+  } else if (std::holds_alternative<mon::Compression>(c)) {
+    reply("(warning compression_unsupported)");  // what rcssserver built without zlib answers
+  } else if (std::holds_alternative<mon::Foul>(c) || std::holds_alternative<mon::Card>(c)) {
+    log_->warn("monitor client {}: fouls and cards are not refereed by minisim; ignored", client);
+  } else if (std::holds_alternative<mon::TrainerStart>(c) && (params_.server.coach || params_.server.coach_w_referee)) {
+    start_requested_ = true;
+    try_start(0, false);
+    reply("(ok start)");
+  } else {
+    reply("(error illegal_command_form)");
+  }
+}
+
+void Server::send_monitor_shows() {
+  if (monitors_.empty()) return;
+  for (const int version : {3, 4}) {
+    text_.clear();
+    for (const Monitor& m : monitors_) {
+      if (m.version != version) continue;
+      if (text_.empty()) append_show(text_, *sim_, params_.server, ShowFormat{true, version >= 4});
+      send(m.client, text_);
+      ++stats_.monitor_datagrams_out;
+    }
+  }
 }
 
 void Server::handle_init(ClientKind kind, ClientId client, std::string_view datagram) {
@@ -423,8 +513,12 @@ std::int64_t Server::poll(std::int64_t now_ms) {
   const bool anyone_thinks = std::any_of(sessions_.begin(), sessions_.end(), [](const auto& kv) {
     return kv.second.kind == ClientKind::kPlayer || kv.second.eye;
   });
-  if (!anyone_thinks && deferred_inits_.empty() && sim_->state().play_mode == PlayMode::kBeforeKickOff)
+  if (!anyone_thinks && deferred_inits_.empty() && sim_->state().play_mode == PlayMode::kBeforeKickOff) {
+    // rcssserver's loop steps on with nobody to wait for; the steps change nothing before kick-off but the shows
+    // its monitors get, which go out here.
+    send_monitor_shows();
     return now_ms + options_.idle_cycle_ms;
+  }
   run_synch_until_think(now_ms);
   if (sim_->state().time <= 0) next_think_ms_ = now_ms + options_.prekickoff_think_ms;
   return sim_->state().time <= 0 && !think_outstanding_ ? next_think_ms_ : now_ms;
@@ -443,6 +537,7 @@ void Server::step(std::int64_t now_ms) {
   ++stats_.cycles;
   try_start(now_ms, true);
   if (game_log_) game_log_->write_cycle(*sim_);
+  send_monitor_shows();
   if (events.episode_end) {
     const auto& e = *events.episode_end;
     log_->debug("episode {}: {} -> {} ({} cycles, {})", e.episode, e.start, e.end, e.end - e.start, e.reason);

@@ -56,6 +56,7 @@ struct ServerStats {
   std::int64_t datagrams_out = 0;
   std::int64_t bad_commands = 0;        ///< commands refused with an error reply
   std::int64_t missed_cycles = 0;       ///< synchronous cycles that went on without a client's (done)
+  std::int64_t monitor_datagrams_out = 0;  ///< shows and replies to monitors
 };
 
 /// The server: sessions, handshake, command routing, per-cycle sensing, real-time and synchronous cycle rules.
@@ -83,6 +84,8 @@ class Server {
   const ServerStats& stats() const { return stats_; }
   /// Number of connected players.
   int player_count() const;
+  /// Number of connected monitors.
+  int monitor_count() const { return static_cast<int>(monitors_.size()); }
 
  private:
   struct Session {
@@ -97,6 +100,9 @@ class Server {
   };
 
   void handle_init(ClientKind kind, ClientId client, std::string_view datagram);
+  void handle_monitor_init(ClientId client, int version);
+  void handle_monitor(ClientId client, std::string_view datagram);
+  void send_monitor_shows();
   void send_parameters(ClientId client, int version);
   void handle_player(ClientId client, Session& s, const cmd::ClientCommand& c);
   void handle_coach(ClientId client, Session& s, const cmd::ClientCommand& c);
@@ -126,6 +132,11 @@ class Server {
   CommandParser parser_;
   ParsedCommands parsed_;
   std::unordered_map<ClientId, Session> sessions_;
+  struct Monitor {
+    ClientId client = 0;
+    int version = 3;
+  };
+  std::vector<Monitor> monitors_;              ///< in connection order; never waited for in synchronous mode
   std::vector<ClientId> order_;                ///< clients in connection order (deterministic sending)
   struct DeferredInit {
     ClientKind kind;

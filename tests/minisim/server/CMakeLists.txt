@@ -1,4 +1,4 @@
-# Tests of minisim_server: command parser, parameter messages, encoders, sessions, clocks, configuration.
+# Tests of minisim_server: command parser, parameter messages, encoders, sessions, clocks, configuration, monitors.
 ka_add_test(minisim_server_test
   SOURCES
     command_parser_test.cpp
@@ -7,6 +7,7 @@ ka_add_test(minisim_server_test
     server_config_test.cpp
     encoders_test.cpp
     game_log_writer_test.cpp
+    monitor_test.cpp
   LIBS minisim_server)
 
 # minisim's synchronous cycle against rcssserver 15.0.1 recordings of our agents (tests/data/rcssserver15/our_agents).
