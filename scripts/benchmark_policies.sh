@@ -15,13 +15,14 @@
 #                players join one after another with gaps of 1-3 thinks drawn from the match's seed (joins.tsv), so
 #                match m sees the same arrangement on every server and a run repeats
 #   A real rcssserver (command named rcssserver*) gets a scratch HOME and RCSS_CONF_DIR, removed afterwards.
-#   Output in DIR: benchmark.csv, benchmark.png, per policy and match <tag>.<m>.kwy, per policy <tag>.episodes (the .kwy episode lines:
+#   Output in DIR: benchmark.csv, benchmark.png (means with CIs, and box plots of the durations), per policy and
+#   match <tag>.<m>.kwy, per policy <tag>.episodes (the .kwy episode lines:
 #   episode, start, end, duration in cycles, o|t), and policies.tsv (policy, its .episodes file, seconds a cycle).
 set -euo pipefail
 root="$(cd "$(dirname "$0")/.." && pwd)"
 episodes=500 policies=hold,random,hand server_cmd="" out="" bin="$root/build/bin" seed=1 matches=10
 server_args=() player_args=() keeper_args=()
-usage() { sed -n '2,17p' "$0" | sed 's/^# \{0,1\}//'; }
+usage() { sed -n '2,18p' "$0" | sed 's/^# \{0,1\}//'; }
 while (($#)); do
   case "$1" in
     --episodes|--policies|--server-cmd|--server-arg|--player-arg|--keeper-arg|--matches|--out|--bin|--seed)
@@ -205,8 +206,13 @@ awk -F, 'NR == 1 { printf "%-24s %8s %8s %8s %9s %7s %7s\n", "policy", "episodes
 echo "CSV: $csv"
 
 if command -v gnuplot >/dev/null 2>&1; then
-  gnuplot -e "csv='$csv'; png='$out/benchmark.png'; server='$server_name'" "$root/scripts/plot_benchmark.gp" \
-    && echo "chart: $out/benchmark.png"
+  files="" names=""
+  while IFS=$'\t' read -r policy file cs; do
+    [ "$policy" = policy ] && continue
+    files+="${files:+ }$out/$file" names+="${names:+ }${file%.episodes}"
+  done <"$out/policies.tsv"
+  gnuplot -e "csv='$csv'; png='$out/benchmark.png'; server='$server_name'; files='$files'; names='$names'; cycle_s=$cycle_s" \
+    "$root/scripts/plot_benchmark.gp" && echo "chart: $out/benchmark.png"
 else
   echo "benchmark_policies: gnuplot not found (apt-get install gnuplot-nox): no chart" >&2
 fi

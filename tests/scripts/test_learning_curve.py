@@ -45,7 +45,7 @@ class LearningCurve(unittest.TestCase):
             for i in range(30):
                 f.write(f"{i + 1}\t{i * 100}\t{i * 100 + 50}\t50\to\n")
         png = os.path.join(self.d, "c.png")
-        r = self.run_script("--window", "10", "--hand", "2.5", "--out", png, "sarsa=" + a, b)
+        r = self.run_script("--window", "10", "--hand", "2.5", "--ref", "hand elsewhere=2.7", "--out", png, "sarsa=" + a, b)
         self.assertEqual(r.returncode, 0, r.stderr)
         rows = {line.split()[0]: line.split() for line in r.stdout.splitlines()[1:3]}
         self.assertEqual(rows["sarsa"][1], "40")
@@ -62,7 +62,8 @@ class LearningCurve(unittest.TestCase):
         with open(bad, "w") as f:
             f.write("1\t0\tx\n")
         for args, fault in ((["--window", "0", bad], "--window"), ([os.path.join(self.d, "none.csv")], "cannot read"),
-                            ([bad], "bad.episodes:1"), ([], "no runs"), (["--hand", "fast", bad], "--hand")):
+                            ([bad], "bad.episodes:1"), ([], "no runs"), (["--hand", "fast", bad], "--hand"),
+                            (["--ref", "2.5", bad], "--ref")):
             r = self.run_script(*args)
             self.assertEqual(r.returncode, 2, args)
             self.assertIn(fault, r.stderr, args)
