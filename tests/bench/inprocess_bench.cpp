@@ -99,17 +99,26 @@ BENCHMARK(BM_ProcessEvaluator)->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond)->U
 
 }  // namespace
 
-// KeepawayEnv (the C++ environment the Python package wraps): SMDP steps per second with uniformly random actions,
-// episodes started by reset() as they end; the baseline for the Python binding's overhead per step.
+// KeepawayEnv (the C++ environment the Python package wraps): SMDP steps per second of always-hold keepers (a step is
+// then about one cycle), episodes reset as they end with seeds 1, 2, 3, ...; Arg = environments stepped together
+// (step_async, then step_wait: each match on its own thread, as keepaway.VectorEnv steps them). The baseline of
+// tests/bench/python_env_bench.py, which plays the same episodes through the binding.
 void BM_KeepawayEnvSteps(benchmark::State& state) {
-  trainer::inprocess::KeepawayEnv env(trainer::inprocess::EnvOptions{});
-  std::mt19937_64 rng(3);
+  const auto n = static_cast<std::size_t>(state.range(0));
+  std::vector<std::unique_ptr<trainer::inprocess::KeepawayEnv>> envs;
   std::uint64_t seed = 1;
-  (void)env.reset(seed);
-  for (auto _ : state) {
-    const auto r = env.step(static_cast<int>(rng() % 3));
-    if (r.terminated || r.truncated) (void)env.reset(++seed);
+  for (std::size_t i = 0; i < n; ++i) {
+    envs.push_back(std::make_unique<trainer::inprocess::KeepawayEnv>(trainer::inprocess::EnvOptions{}));
+    (void)envs.back()->reset(seed++);
   }
-  state.counters["steps_per_s"] = benchmark::Counter(static_cast<double>(state.iterations()), benchmark::Counter::kIsRate);
+  for (auto _ : state) {
+    for (auto& e : envs) e->step_async(0);
+    for (auto& e : envs) {
+      const auto r = e->step_wait();
+      if (r.terminated || r.truncated) (void)e->reset(seed++);
+    }
+  }
+  state.counters["env_steps_per_s"] =
+      benchmark::Counter(static_cast<double>(state.iterations() * n), benchmark::Counter::kIsRate);
 }
-BENCHMARK(BM_KeepawayEnvSteps)->Unit(benchmark::kMicrosecond)->UseRealTime()->MinTime(5.0);
+BENCHMARK(BM_KeepawayEnvSteps)->Arg(1)->Arg(2)->Unit(benchmark::kMicrosecond)->UseRealTime()->MinTime(5.0);

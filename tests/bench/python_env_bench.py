@@ -1,8 +1,8 @@
 #!/usr/bin/python3
-"""Steps per second of the Python package's environments, uniformly random actions, episodes reset as they end:
-KeepawayEnv (one env), VectorEnv on 1 and 2 envs (env steps in all, each match on its own thread), and the
-binding's overhead per step against the C++ KeepawayEnv (build/bin/bench_inprocess
---benchmark_filter=KeepawayEnvSteps, passed as --cpp-us-per-step). A benchmark, not a test.
+"""Steps per second of the Python package's environments with always-hold keepers (a step is then about one cycle),
+episodes reset as they end: KeepawayEnv on the episodes of seeds 1, 2, 3, ... (those build/bin/bench_inprocess
+--benchmark_filter=KeepawayEnvSteps/1 plays in C++; pass its time per step as --cpp-us-per-step for the binding's
+overhead), and VectorEnv on 1 and 2 envs (env steps in all, each match on its own thread). A benchmark, not a test.
 
 Usage: PYTHONPATH=build/python /usr/bin/python3 tests/bench/python_env_bench.py [--seconds 10] [--cpp-us-per-step US]
 """
@@ -16,24 +16,25 @@ import keepaway
 
 def bench_env(seconds):
     env = keepaway.KeepawayEnv(seed=1)
-    rng = np.random.default_rng(3)
-    env.reset()
+    seed = 1
+    env.reset(seed=seed)
     steps, t0 = 0, time.perf_counter()
     while time.perf_counter() - t0 < seconds:
-        _, _, terminated, truncated, _ = env.step(int(rng.integers(3)))
+        _, _, terminated, truncated, _ = env.step(0)
         steps += 1
         if terminated or truncated:
-            env.reset()
+            seed += 1
+            env.reset(seed=seed)
     return steps / (time.perf_counter() - t0)
 
 
 def bench_vector(n, seconds):
     venv = keepaway.VectorEnv(n, seed=1)
-    rng = np.random.default_rng(3)
     venv.reset()
+    hold = np.zeros(n, dtype=np.int64)
     steps, t0 = 0, time.perf_counter()
     while time.perf_counter() - t0 < seconds:
-        venv.step(rng.integers(3, size=n))
+        venv.step(hold)
         steps += n
     return steps / (time.perf_counter() - t0)
 
