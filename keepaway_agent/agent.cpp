@@ -1,4 +1,5 @@
-// The keepaway player's cycle: decode a datagram, update the world model, and on (think) or sense_body decide and encode.
+// The keepaway player's cycle: decode a datagram, update the world model, and on (think) or sense_body decide and
+// encode.
 #include "keepaway_agent/agent.hpp"
 
 #include <spdlog/spdlog.h>
@@ -62,7 +63,8 @@ void KeepawayAgent::log_belief(const std::string& commands) const {
   std::string players;
   for (const auto side : {rcss::protocol::Side::kLeft, rcss::protocol::Side::kRight})
     for (const auto* p : wm_.known_players(side))
-      players += fmt::format(" {}{}:{:.2f}:{:.2f}", side == rcss::protocol::Side::kLeft ? 'l' : 'r', p->unum, p->pos.x, p->pos.y);
+      players += fmt::format(" {}{}:{:.2f}:{:.2f}", side == rcss::protocol::Side::kLeft ? 'l' : 'r', p->unum, p->pos.x,
+                             p->pos.y);
   const auto& self = wm_.self();
   log_->debug("belief {} {} {} self {:.2f} {:.2f} {:.0f} ball {:.2f} {:.2f} {:.2f} players{} cmd {}", wm_.time(),
               self.side == rcss::protocol::Side::kRight ? 'r' : 'l', self.unum, self.pos.x, self.pos.y, self.body_deg,

@@ -28,30 +28,34 @@ struct AgentConfig {
   int keepers = 3;
   int takers = 2;
   std::string team = "keepers";
-  int version = 15;           ///< protocol version sent in (init ...)
-  double min_conf = 0.3;      ///< a player below this confidence counts as unknown
-  bool say = true;            ///< share ball and own position with (say ...)
+  int version = 15;       ///< protocol version sent in (init ...)
+  double min_conf = 0.3;  ///< a player below this confidence counts as unknown
+  bool say = true;        ///< share ball and own position with (say ...)
 };
 
 /// Counters for the log and tests.
 struct AgentStats {
   long datagrams = 0;
   long decode_errors = 0;
-  long server_errors = 0;     ///< (error ...) replies
+  long server_errors = 0;  ///< (error ...) replies
   long cycles_acted = 0;
-  long episodes = 0;          ///< episode resets heard
-  long episode_cycles = 0;    ///< cycles of completed episodes, summed
-  long heard_fused = 0;       ///< teammates' says that updated the world model
+  long episodes = 0;        ///< episode resets heard
+  long episode_cycles = 0;  ///< cycles of completed episodes, summed
+  long heard_fused = 0;     ///< teammates' says that updated the world model
 };
 
 /// One player. Feed every received datagram to on_datagram; send what it appends, in order.
 class KeepawayAgent {
  public:
   /// `policy` is required for keepers and ignored for takers; `rng` is the agent's seeded stream.
-  KeepawayAgent(AgentConfig config, std::unique_ptr<Policy> policy, std::mt19937_64 rng, std::shared_ptr<spdlog::logger> log);
+  KeepawayAgent(AgentConfig config, std::unique_ptr<Policy> policy, std::mt19937_64 rng,
+                std::shared_ptr<spdlog::logger> log);
 
-  /// Builds the keeper's policy for its uniform number once the init reply gives it (nn: files hold one block per number).
-  void set_policy_factory(std::function<std::unique_ptr<Policy>(int unum)> factory) { policy_factory_ = std::move(factory); }
+  /// Builds the keeper's policy for its uniform number once the init reply gives it (nn: files hold one block per
+  /// number).
+  void set_policy_factory(std::function<std::unique_ptr<Policy>(int unum)> factory) {
+    policy_factory_ = std::move(factory);
+  }
   /// The first datagram: (init TEAM (version V)).
   std::string init_command() const;
   /// Handles one datagram; appends the datagrams to send to `out`.

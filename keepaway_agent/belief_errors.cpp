@@ -231,8 +231,8 @@ std::string BeliefErrors::format_text() const {
   std::string out = fmt::format("{:<7}{:<8}{:>7}{:>11}{:>9}\n", "player", "kind", "count", "median_m", "p90_m");
   auto rows = [&](const std::string& who, const std::vector<double>& self, const std::vector<double>& ball,
                   const std::vector<double>& others) {
-    for (const auto& [kind, v] : {std::pair<const char*, const std::vector<double>*>{"self", &self}, {"ball", &ball},
-                                  {"others", &others}}) {
+    for (const auto& [kind, v] :
+         {std::pair<const char*, const std::vector<double>*>{"self", &self}, {"ball", &ball}, {"others", &others}}) {
       const auto s = summarize(*v);
       out += fmt::format("{:<7}{:<8}{:>7}{:>11.3f}{:>9.3f}\n", who, kind, s.count, s.median, s.p90);
     }
@@ -240,10 +240,11 @@ std::string BeliefErrors::format_text() const {
   for (const auto& [key, pe] : players_) rows(player_name(pe.side, pe.unum), pe.self_m, pe.ball_m, pe.others_m);
   rows("all", overall("self"), overall("ball"), overall("others"));
   for (const auto& [key, pe] : players_)
-    out += fmt::format("{}: {} decisions, {} compared, {} while the clock stood, {} without a show, {} without a ball, "
-                       "{} believed players not on the field\n",
-                       player_name(pe.side, pe.unum), pe.decisions, pe.compared, pe.clock_stood, pe.no_show,
-                       pe.ball_unknown, pe.others_absent);
+    out += fmt::format(
+        "{}: {} decisions, {} compared, {} while the clock stood, {} without a show, {} without a ball, "
+        "{} believed players not on the field\n",
+        player_name(pe.side, pe.unum), pe.decisions, pe.compared, pe.clock_stood, pe.no_show, pe.ball_unknown,
+        pe.others_absent);
   return out;
 }
 
@@ -251,8 +252,8 @@ void BeliefErrors::write_csv(std::ostream& out) const {
   out << "player,kind,count,median_m,p90_m\n";
   auto rows = [&](const std::string& who, const std::vector<double>& self, const std::vector<double>& ball,
                   const std::vector<double>& others) {
-    for (const auto& [kind, v] : {std::pair<const char*, const std::vector<double>*>{"self", &self}, {"ball", &ball},
-                                  {"others", &others}}) {
+    for (const auto& [kind, v] :
+         {std::pair<const char*, const std::vector<double>*>{"self", &self}, {"ball", &ball}, {"others", &others}}) {
       const auto s = summarize(*v);
       out << fmt::format("{},{},{},{:.4f},{:.4f}\n", who, kind, s.count, s.median, s.p90);
     }

@@ -28,15 +28,15 @@ struct BelievedPlayer {
 
 /// One decision's belief: `belief TIME SIDE UNUM self X Y BODY ball X Y CONF players [l|r]UNUM:X:Y ... cmd COMMANDS`.
 struct BeliefLine {
-  int time = 0;               ///< game time of the decision (cycles)
+  int time = 0;  ///< game time of the decision (cycles)
   Side side = Side::kNeutral;
   int unum = 0;
-  Vec2 self_pos;              ///< m
+  Vec2 self_pos;  ///< m
   double self_body_deg = 0.0;
-  Vec2 ball_pos;              ///< m
-  double ball_conf = 0.0;     ///< 0: the ball was never seen
+  Vec2 ball_pos;           ///< m
+  double ball_conf = 0.0;  ///< 0: the ball was never seen
   std::vector<BelievedPlayer> players;
-  std::string commands;       ///< what was sent, as sent
+  std::string commands;  ///< what was sent, as sent
 };
 
 /// Parses one log line. Returns an error message for a malformed belief; `out` is empty when the line holds no
@@ -58,12 +58,12 @@ struct PlayerBeliefErrors {
   Side side = Side::kNeutral;
   int unum = 0;
   std::vector<double> self_m, ball_m, others_m;
-  int decisions = 0;          ///< belief lines read
-  int compared = 0;           ///< decisions matched to a show
-  int no_show = 0;            ///< no show of that time in the game log
-  int clock_stood = 0;        ///< earlier decisions of a time the clock stood at (only the last one is compared)
-  int ball_unknown = 0;       ///< decisions with no ball belief (conf 0)
-  int others_absent = 0;      ///< believed players the show does not have (or has disabled)
+  int decisions = 0;      ///< belief lines read
+  int compared = 0;       ///< decisions matched to a show
+  int no_show = 0;        ///< no show of that time in the game log
+  int clock_stood = 0;    ///< earlier decisions of a time the clock stood at (only the last one is compared)
+  int ball_unknown = 0;   ///< decisions with no ball belief (conf 0)
+  int others_absent = 0;  ///< believed players the show does not have (or has disabled)
 };
 
 /// One compared quantity of one decision (for --samples).
@@ -71,8 +71,8 @@ struct BeliefSample {
   Side side = Side::kNeutral;
   int unum = 0;
   int time = 0;
-  std::string kind;          ///< self, ball or player
-  std::string target;        ///< "l2", "r1" for players, else empty
+  std::string kind;    ///< self, ball or player
+  std::string target;  ///< "l2", "r1" for players, else empty
   double error_m = 0.0;
 };
 

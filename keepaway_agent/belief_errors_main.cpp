@@ -1,7 +1,7 @@
 // belief_errors: how far the players' beliefs at their decisions were from the truth of a game log (median, p90).
-#include <CLI/CLI.hpp>
 #include <spdlog/sinks/stdout_color_sinks.h>
 #include <spdlog/spdlog.h>
+#include <CLI/CLI.hpp>
 
 #include <fstream>
 #include <iostream>
@@ -13,9 +13,10 @@
 #include "rcss_client/protocol/game_log_reader.hpp"
 
 int main(int argc, char** argv) {
-  CLI::App app{"belief_errors: compares the belief lines of keepaway_player debug logs (--log-level debug or trace) "
-               "with a game log (.rcg, version 5) and reports the errors of self, ball and other players' positions "
-               "per player and overall (median and 90th percentile, m)"};
+  CLI::App app{
+      "belief_errors: compares the belief lines of keepaway_player debug logs (--log-level debug or trace) "
+      "with a game log (.rcg, version 5) and reports the errors of self, ball and other players' positions "
+      "per player and overall (median and 90th percentile, m)"};
   std::string game_log, csv, samples, frame = "field", level = "info";
   std::vector<std::string> player_logs;
   app.add_option("--game-log", game_log, "the server's game log (.rcg, version 5)")->required();
@@ -51,7 +52,8 @@ int main(int argc, char** argv) {
       if (!in) throw std::runtime_error("cannot open player log '" + path + "'");
       const auto beliefs = keepaway::read_belief_log(in, path);
       if (beliefs.empty())
-        throw std::runtime_error("player log '" + path + "' has no belief lines (run keepaway_player with --log-level debug)");
+        throw std::runtime_error("player log '" + path +
+                                 "' has no belief lines (run keepaway_player with --log-level debug)");
       log->info("player log {}: {} beliefs", path, beliefs.size());
       errors.add(truth, beliefs);
     }
@@ -63,7 +65,8 @@ int main(int argc, char** argv) {
   }
   try {
     if (const auto r = errors.right_self_medians(); r && r->second < 0.5 * r->first)
-      log->warn("side-r self errors would be much smaller with --right-frame {}", frame == "field" ? "mirrored" : "field");
+      log->warn("side-r self errors would be much smaller with --right-frame {}",
+                frame == "field" ? "mirrored" : "field");
     std::cout << errors.format_text();
     auto write = [&](const std::string& path, auto&& fn) {
       if (path.empty()) return;

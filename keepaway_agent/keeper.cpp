@@ -16,8 +16,8 @@ constexpr double kPassEndSpeed = 1.2;  // m/cycle at the receiver
 constexpr int kMaxPassKicks = 3;
 constexpr double kOpenStop_m = 1.5;
 constexpr double kOpenTurn_deg = 7.0;
-constexpr double kTeammateSpeed = 1.0;  // m/cycle assumed for teammates' interception
-constexpr double kBackUp_m = 6.0;         // keepers back up (negative dash) to points this close behind
+constexpr double kTeammateSpeed = 1.0;   // m/cycle assumed for teammates' interception
+constexpr double kBackUp_m = 6.0;        // keepers back up (negative dash) to points this close behind
 constexpr double kOpenHysteresis = 1.3;  // a new get-open point must be this much less congested
 
 Vec2 region_half(const WorldModel& wm) {
@@ -26,7 +26,9 @@ Vec2 region_half(const WorldModel& wm) {
 }
 
 // The SMDP reward: seconds of play since `cycle`.
-double seconds_since(const WorldModel& wm, int cycle) { return (wm.cycle() - cycle) * wm.server_params().simulator_step / 1000.0; }
+double seconds_since(const WorldModel& wm, int cycle) {
+  return (wm.cycle() - cycle) * wm.server_params().simulator_step / 1000.0;
+}
 
 }  // namespace
 
@@ -105,8 +107,9 @@ BodyCommand Keeper::with_ball(const WorldModel& wm, std::mt19937_64& rng) {
   pass_to_unum_ = unums_[static_cast<std::size_t>(features_.keeper_order[static_cast<std::size_t>(action)])];
   pass_kicks_ = 1;
   bool reached = false;
-  BodyCommand k = skills::kick_to_point(wm, positions_.keepers[static_cast<std::size_t>(features_.keeper_order[static_cast<std::size_t>(action)])],
-                                    kPassEndSpeed, &reached);
+  BodyCommand k = skills::kick_to_point(
+      wm, positions_.keepers[static_cast<std::size_t>(features_.keeper_order[static_cast<std::size_t>(action)])],
+      kPassEndSpeed, &reached);
   if (reached) {
     pass_to_unum_ = 0;
     return k;

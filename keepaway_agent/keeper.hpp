@@ -14,11 +14,11 @@ namespace keepaway {
 
 /// Counters of the keeper's SMDP loop.
 struct KeeperStats {
-  long decisions = 0;       ///< decision points reached
-  long holds = 0;           ///< of which hold
-  long passes = 0;          ///< of which pass
-  long forced_holds = 0;    ///< holds because a needed player was too uncertain
-  long reward_cycles = 0;   ///< cycles elapsed between decisions, summed (the SMDP reward)
+  long decisions = 0;      ///< decision points reached
+  long holds = 0;          ///< of which hold
+  long passes = 0;         ///< of which pass
+  long forced_holds = 0;   ///< holds because a needed player was too uncertain
+  long reward_cycles = 0;  ///< cycles elapsed between decisions, summed (the SMDP reward)
 };
 
 /// The keeper's behaviour; one per agent, stateful across cycles (an ongoing pass, the last decision time).
@@ -53,7 +53,7 @@ class Keeper {
   int pass_to_unum_ = 0;
   int pass_kicks_ = 0;
   int last_decision_cycle_ = -1;
-  int last_choice_cycle_ = -1;  // the policy's last choose() in this episode (-1: none yet)
+  int last_choice_cycle_ = -1;       // the policy's last choose() in this episode (-1: none yet)
   std::optional<Vec2> open_target_;  // the get-open point chosen last, kept unless clearly worse
   StatePositions positions_;
   StateFeatures features_;

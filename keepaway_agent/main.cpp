@@ -1,7 +1,7 @@
 // keepaway_player: one keeper or taker of the keepaway benchmark, on minisim or a real rcssserver.
-#include <CLI/CLI.hpp>
 #include <spdlog/sinks/stdout_color_sinks.h>
 #include <spdlog/spdlog.h>
+#include <CLI/CLI.hpp>
 
 #include <atomic>
 #include <csignal>
@@ -40,12 +40,15 @@ int main(int argc, char** argv) {
   app.add_option("--host", host, "server host");
   app.add_option("--port", port, "server player port")->check(CLI::Range(1, 65535));
   app.add_option("--team", team, "team name (default: keepers or takers by role)");
-  app.add_option("--policy", policy_spec, "keeper policy: hand, random, hold, nn:FILE (an evolved network) or sarsa:FILE "
-                                         "(Sarsa(lambda) weights, greedy unless --learn)");
-  app.add_flag("--learn", policy_options.learn, "sarsa:FILE learns online (epsilon-greedy) and saves its table into FILE "
-                                              "(created if missing; the other keepers' tables are kept)");
-  app.add_option("--save-every", policy_options.save_every_episodes, "with --learn: save FILE after this many episodes "
-                                                                   "(and at exit)")
+  app.add_option("--policy", policy_spec,
+                 "keeper policy: hand, random, hold, nn:FILE (an evolved network) or sarsa:FILE "
+                 "(Sarsa(lambda) weights, greedy unless --learn)");
+  app.add_flag("--learn", policy_options.learn,
+               "sarsa:FILE learns online (epsilon-greedy) and saves its table into FILE "
+               "(created if missing; the other keepers' tables are kept)");
+  app.add_option("--save-every", policy_options.save_every_episodes,
+                 "with --learn: save FILE after this many episodes "
+                 "(and at exit)")
       ->capture_default_str()
       ->check(CLI::Range(1, 100000000));
   app.add_option("--seed", seed, "seed of the agent's random stream (default: random, logged)");
@@ -54,15 +57,19 @@ int main(int argc, char** argv) {
   app.add_option("--version", version, "protocol version")->check(CLI::Range(15, 19));
   app.add_option("--max-cycles", max_cycles, "stop after this many cycles (-1: until the server goes away)")
       ->check(CLI::Range(-1L, 1000000000L));
-  app.add_option("--server-timeout-ms", silence_ms, "silence after which the server counts as gone")->check(CLI::Range(100, 600000));
+  app.add_option("--server-timeout-ms", silence_ms, "silence after which the server counts as gone")
+      ->check(CLI::Range(100, 600000));
   app.add_flag("--no-say", no_say, "do not share the ball and own position with (say ...)");
   app.add_option("--join-after", join_after,
                  "join chain: send the init only once this file exists (plus --join-delay-ms); the previous player's "
                  "--signal-join");
-  app.add_option("--join-delay-ms", join_delay_ms, "join chain: wait this long after --join-after appears (default 20: "
-                 "inside the server's 50 ms pause before a think)")->check(CLI::Range(0, 10000));
-  app.add_option("--signal-join", signal_join,
-                 "join chain: FILE:N creates FILE at the N-th (think) after joining (N >= 1), releasing the next player");
+  app.add_option("--join-delay-ms", join_delay_ms,
+                 "join chain: wait this long after --join-after appears (default 20: "
+                 "inside the server's 50 ms pause before a think)")
+      ->check(CLI::Range(0, 10000));
+  app.add_option(
+      "--signal-join", signal_join,
+      "join chain: FILE:N creates FILE at the N-th (think) after joining (N >= 1), releasing the next player");
   app.add_option("--print-join-gaps", print_gaps,
                  "print the COUNT join gaps of a match seed (keepaway::join_gaps, for scripts that chain players) "
                  "and exit")
@@ -104,7 +111,8 @@ int main(int argc, char** argv) {
   if (!signal_join.empty()) {
     const auto colon = signal_join.rfind(':');
     const std::string n = colon == std::string::npos ? "" : signal_join.substr(colon + 1);
-    if (colon == 0 || n.empty() || n.size() > 4 || n.find_first_not_of("0123456789") != std::string::npos || std::stoi(n) < 1) {
+    if (colon == 0 || n.empty() || n.size() > 4 || n.find_first_not_of("0123456789") != std::string::npos ||
+        std::stoi(n) < 1) {
       std::cerr << "--signal-join: '" << signal_join << "' must be FILE:N with N a number of thinks from 1 to 9999\n";
       return 2;
     }
@@ -145,15 +153,18 @@ int main(int argc, char** argv) {
       ropt.signal_after_thinks = std::stoi(signal_join.substr(signal_join.rfind(':') + 1));
     }
     keepaway::KeepawayAgent agent(config, std::move(policy), rng, log);
-    agent.set_policy_factory([&](int unum) { return keepaway::make_policy(policy_spec, keepers, takers, unum, policy_options); });
+    agent.set_policy_factory(
+        [&](int unum) { return keepaway::make_policy(policy_spec, keepers, takers, unum, policy_options); });
     const auto end = keepaway::run_agent(agent, channel, ropt, *log);
     const auto& st = agent.stats();
     log->info("{}: {} cycles, {} episodes, {} datagrams ({} undecodable, {} server errors)",
-              end == keepaway::RunEnd::kServerGone ? "server gone" : end == keepaway::RunEnd::kStopped ? "stopped" : "cycle limit",
+              end == keepaway::RunEnd::kServerGone ? "server gone"
+              : end == keepaway::RunEnd::kStopped  ? "stopped"
+                                                   : "cycle limit",
               st.cycles_acted, st.episodes, st.datagrams, st.decode_errors, st.server_errors);
     if (const auto* k = agent.keeper()) {
-      log->info("decisions {} (hold {}, pass {}, forced hold {})", k->stats().decisions, k->stats().holds, k->stats().passes,
-                k->stats().forced_holds);
+      log->info("decisions {} (hold {}, pass {}, forced hold {})", k->stats().decisions, k->stats().holds,
+                k->stats().passes, k->stats().forced_holds);
       agent.flush_policy();
     }
     channel.close();

@@ -20,7 +20,8 @@ int RandomPolicy::choose(std::span<const double>, std::mt19937_64& rng) {
 HandCodedPolicy::HandCodedPolicy(int keepers, int takers) : layout_{keepers, takers} {}
 
 int HandCodedPolicy::choose(std::span<const double> f, std::mt19937_64&) {
-  if (f.size() != static_cast<std::size_t>(layout_.size())) throw std::invalid_argument("hand-coded policy: wrong state size");
+  if (f.size() != static_cast<std::size_t>(layout_.size()))
+    throw std::invalid_argument("hand-coded policy: wrong state size");
   // T1 is the closest taker to K1.
   if (f[static_cast<std::size_t>(layout_.d_k1_t(1))] >= kHoldRadius_m) return 0;
   int best = 0;
@@ -57,7 +58,8 @@ NeuralPolicy::NeuralPolicy(const PolicyFile& file, int uniform, std::string name
   }
   for (const auto& l : block->layers) {
     Layer layer;
-    layer.w = Eigen::Map<const Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>>(l.weights.data(), l.outputs, l.inputs);
+    layer.w = Eigen::Map<const Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>>(
+        l.weights.data(), l.outputs, l.inputs);
     layer.b = Eigen::Map<const Eigen::VectorXd>(l.biases.data(), l.outputs);
     buf_.emplace_back(l.outputs);
     layers_.push_back(std::move(layer));
@@ -65,8 +67,10 @@ NeuralPolicy::NeuralPolicy(const PolicyFile& file, int uniform, std::string name
   if (layers_.empty()) throw std::invalid_argument("policy " + name_ + " has no layers");
   if (file.input_scaling) {
     scaled_ = true;
-    offset_ = Eigen::Map<const Eigen::VectorXd>(file.input_scaling->offset.data(), static_cast<Eigen::Index>(file.input_scaling->offset.size()));
-    scale_ = Eigen::Map<const Eigen::VectorXd>(file.input_scaling->scale.data(), static_cast<Eigen::Index>(file.input_scaling->scale.size()));
+    offset_ = Eigen::Map<const Eigen::VectorXd>(file.input_scaling->offset.data(),
+                                                static_cast<Eigen::Index>(file.input_scaling->offset.size()));
+    scale_ = Eigen::Map<const Eigen::VectorXd>(file.input_scaling->scale.data(),
+                                               static_cast<Eigen::Index>(file.input_scaling->scale.size()));
   }
   buf_.emplace(buf_.begin(), layers_.front().w.cols());
 }
@@ -95,11 +99,13 @@ int NeuralPolicy::choose(std::span<const double> features, std::mt19937_64&) {
   return best;
 }
 
-std::unique_ptr<Policy> make_policy(std::string_view spec, int keepers, int takers, int uniform, const PolicyOptions& options) {
+std::unique_ptr<Policy> make_policy(std::string_view spec, int keepers, int takers, int uniform,
+                                    const PolicyOptions& options) {
   if (spec.starts_with("sarsa:") && spec.size() > 6) {
     return std::make_unique<SarsaPolicy>(std::string(spec.substr(6)), keepers, takers, uniform, options);
   }
-  if (options.learn) throw std::invalid_argument("--learn: policy '" + std::string(spec) + "' does not learn (only sarsa:FILE does)");
+  if (options.learn)
+    throw std::invalid_argument("--learn: policy '" + std::string(spec) + "' does not learn (only sarsa:FILE does)");
   if (spec == "hold") return std::make_unique<HoldPolicy>();
   if (spec == "random") return std::make_unique<RandomPolicy>(keepers);
   if (spec == "hand") return std::make_unique<HandCodedPolicy>(keepers, takers);
@@ -107,12 +113,14 @@ std::unique_ptr<Policy> make_policy(std::string_view spec, int keepers, int take
     const std::string path(spec.substr(3));
     const PolicyFile file = load_policy_file(path);
     if (file.keepers != keepers || file.takers != takers) {
-      throw PolicyFileError(path, "is a " + std::to_string(file.keepers) + "v" + std::to_string(file.takers) + " policy, the match is " +
-                                      std::to_string(keepers) + "v" + std::to_string(takers));
+      throw PolicyFileError(path, "is a " + std::to_string(file.keepers) + "v" + std::to_string(file.takers) +
+                                      " policy, the match is " + std::to_string(keepers) + "v" +
+                                      std::to_string(takers));
     }
     return std::make_unique<NeuralPolicy>(file, uniform, std::string(spec));
   }
-  throw std::invalid_argument("--policy: unknown policy '" + std::string(spec) + "' (hand, random, hold, nn:FILE, sarsa:FILE)");
+  throw std::invalid_argument("--policy: unknown policy '" + std::string(spec) +
+                              "' (hand, random, hold, nn:FILE, sarsa:FILE)");
 }
 
 }  // namespace keepaway

@@ -33,8 +33,8 @@ class Policy {
 
 /// How make_policy() builds learning policies.
 struct PolicyOptions {
-  bool learn = false;            ///< sarsa:FILE learns online (epsilon-greedy) and saves FILE; off: greedy play
-  int save_every_episodes = 200; ///< a learning keeper saves FILE after this many of its episodes (and at flush)
+  bool learn = false;             ///< sarsa:FILE learns online (epsilon-greedy) and saves FILE; off: greedy play
+  int save_every_episodes = 200;  ///< a learning keeper saves FILE after this many of its episodes (and at flush)
 };
 
 /// Always action 0.
@@ -96,6 +96,7 @@ class NeuralPolicy final : public Policy {
 /// Builds a policy from a --policy spec: hand | random | hold | nn:FILE | sarsa:FILE. Throws std::invalid_argument
 /// on an unknown spec (or `options.learn` with a policy that cannot learn) and PolicyFileError on a bad file or one
 /// for another n vs t.
-std::unique_ptr<Policy> make_policy(std::string_view spec, int keepers, int takers, int uniform, const PolicyOptions& options = {});
+std::unique_ptr<Policy> make_policy(std::string_view spec, int keepers, int takers, int uniform,
+                                    const PolicyOptions& options = {});
 
 }  // namespace keepaway

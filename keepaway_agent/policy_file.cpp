@@ -28,11 +28,13 @@ const json& require(const json& obj, const char* key, const std::string& where, 
 
 long long get_int(const json& j, const std::string& where, const std::string& source, long long lo, long long hi) {
   if (!j.is_number_integer()) fail(source, where + ": expected an integer, got " + std::string(j.type_name()));
-  const long long v = j.is_number_unsigned() && j.get<std::uint64_t>() > static_cast<std::uint64_t>(std::numeric_limits<long long>::max())
+  const long long v = j.is_number_unsigned() &&
+                              j.get<std::uint64_t>() > static_cast<std::uint64_t>(std::numeric_limits<long long>::max())
                           ? std::numeric_limits<long long>::max()
                           : j.get<long long>();
   if (v < lo || v > hi) {
-    fail(source, where + ": " + std::to_string(v) + " is out of range [" + std::to_string(lo) + ", " + std::to_string(hi) + "]");
+    fail(source, where + ": " + std::to_string(v) + " is out of range [" + std::to_string(lo) + ", " +
+                     std::to_string(hi) + "]");
   }
   return v;
 }
@@ -46,7 +48,8 @@ double get_number(const json& j, const std::string& where, const std::string& so
 
 std::vector<double> get_numbers(const json& j, std::size_t n, const std::string& where, const std::string& source) {
   if (!j.is_array()) fail(source, where + ": expected an array, got " + std::string(j.type_name()));
-  if (j.size() != n) fail(source, where + ": expected " + std::to_string(n) + " numbers, got " + std::to_string(j.size()));
+  if (j.size() != n)
+    fail(source, where + ": expected " + std::to_string(n) + " numbers, got " + std::to_string(j.size()));
   std::vector<double> out;
   out.reserve(n);
   for (std::size_t i = 0; i < n; ++i) out.push_back(get_number(j[i], where + "[" + std::to_string(i) + "]", source));
@@ -76,7 +79,8 @@ DenseLayer parse_layer(const json& j, int in, int out, const std::string& where,
                            where + ".weights[" + std::to_string(r) + "]", source);
     layer.weights.insert(layer.weights.end(), row.begin(), row.end());
   }
-  layer.biases = get_numbers(require(j, "biases", where, source), static_cast<std::size_t>(out), where + ".biases", source);
+  layer.biases =
+      get_numbers(require(j, "biases", where, source), static_cast<std::size_t>(out), where + ".biases", source);
   return layer;
 }
 
@@ -151,12 +155,15 @@ void validate_policy(const PolicyFile& p, const std::string& source) {
   if (p.format_version != PolicyFile::kFormatVersion) {
     fail(source, "format_version " + std::to_string(p.format_version) + " is not supported (expected 1)");
   }
-  if (p.keepers < 2 || p.keepers > kMaxPlayers) fail(source, "keepers: " + std::to_string(p.keepers) + " is out of range [2, 11]");
-  if (p.takers < 1 || p.takers > kMaxPlayers) fail(source, "takers: " + std::to_string(p.takers) + " is out of range [1, 11]");
+  if (p.keepers < 2 || p.keepers > kMaxPlayers)
+    fail(source, "keepers: " + std::to_string(p.keepers) + " is out of range [2, 11]");
+  if (p.takers < 1 || p.takers > kMaxPlayers)
+    fail(source, "takers: " + std::to_string(p.takers) + " is out of range [1, 11]");
   if (p.layer_sizes.size() < 2) fail(source, "layer_sizes: expected at least [inputs, outputs]");
   const int inputs = state_size(p.keepers, p.takers);
   if (p.layer_sizes.front() != inputs) {
-    fail(source, "layer_sizes[0]: expected " + std::to_string(inputs) + " inputs (4n+2t-3), got " + std::to_string(p.layer_sizes.front()));
+    fail(source, "layer_sizes[0]: expected " + std::to_string(inputs) + " inputs (4n+2t-3), got " +
+                     std::to_string(p.layer_sizes.front()));
   }
   if (p.layer_sizes.back() != p.keepers) {
     fail(source, "layer_sizes: expected " + std::to_string(p.keepers) + " outputs (one per action), got " +
@@ -164,14 +171,16 @@ void validate_policy(const PolicyFile& p, const std::string& source) {
   }
   for (std::size_t l = 1; l + 1 < p.layer_sizes.size(); ++l) {
     if (p.layer_sizes[l] < 1 || p.layer_sizes[l] > kMaxHidden) {
-      fail(source, "layer_sizes[" + std::to_string(l) + "]: " + std::to_string(p.layer_sizes[l]) + " is out of range [1, 4096]");
+      fail(source, "layer_sizes[" + std::to_string(l) + "]: " + std::to_string(p.layer_sizes[l]) +
+                       " is out of range [1, 4096]");
     }
   }
   if (p.input_scaling) {
     for (const auto* v : {&p.input_scaling->offset, &p.input_scaling->scale}) {
       const char* name = v == &p.input_scaling->offset ? "input_scaling.offset" : "input_scaling.scale";
       if (v->size() != static_cast<std::size_t>(inputs)) {
-        fail(source, std::string(name) + ": expected " + std::to_string(inputs) + " numbers, got " + std::to_string(v->size()));
+        fail(source,
+             std::string(name) + ": expected " + std::to_string(inputs) + " numbers, got " + std::to_string(v->size()));
       }
       for (double x : *v) {
         if (!std::isfinite(x)) fail(source, std::string(name) + ": not a finite number");
@@ -179,19 +188,23 @@ void validate_policy(const PolicyFile& p, const std::string& source) {
     }
   }
   if (p.blocks.size() != static_cast<std::size_t>(p.keepers)) {
-    fail(source, "blocks: expected " + std::to_string(p.keepers) + " blocks (one per keeper), got " + std::to_string(p.blocks.size()));
+    fail(source, "blocks: expected " + std::to_string(p.keepers) + " blocks (one per keeper), got " +
+                     std::to_string(p.blocks.size()));
   }
   std::vector<bool> seen(static_cast<std::size_t>(p.keepers) + 1, false);
   for (std::size_t b = 0; b < p.blocks.size(); ++b) {
     const auto& blk = p.blocks[b];
     const std::string where = "blocks[" + std::to_string(b) + "]";
     if (blk.uniform < 1 || blk.uniform > p.keepers) {
-      fail(source, where + ".uniform: " + std::to_string(blk.uniform) + " is out of range [1, " + std::to_string(p.keepers) + "]");
+      fail(source, where + ".uniform: " + std::to_string(blk.uniform) + " is out of range [1, " +
+                       std::to_string(p.keepers) + "]");
     }
-    if (seen[static_cast<std::size_t>(blk.uniform)]) fail(source, where + ".uniform: " + std::to_string(blk.uniform) + " appears twice");
+    if (seen[static_cast<std::size_t>(blk.uniform)])
+      fail(source, where + ".uniform: " + std::to_string(blk.uniform) + " appears twice");
     seen[static_cast<std::size_t>(blk.uniform)] = true;
     if (blk.layers.size() + 1 != p.layer_sizes.size()) {
-      fail(source, where + ".layers: expected " + std::to_string(p.layer_sizes.size() - 1) + " layers, got " + std::to_string(blk.layers.size()));
+      fail(source, where + ".layers: expected " + std::to_string(p.layer_sizes.size() - 1) + " layers, got " +
+                       std::to_string(blk.layers.size()));
     }
     for (std::size_t l = 0; l < blk.layers.size(); ++l) {
       const auto& layer = blk.layers[l];
@@ -209,7 +222,8 @@ void validate_policy(const PolicyFile& p, const std::string& source) {
       }
     }
   }
-  if (p.provenance.fitness && !std::isfinite(*p.provenance.fitness)) fail(source, "provenance.fitness: not a finite number");
+  if (p.provenance.fitness && !std::isfinite(*p.provenance.fitness))
+    fail(source, "provenance.fitness: not a finite number");
 }
 
 PolicyFile parse_policy_json(std::string_view text, const std::string& source) {
@@ -222,8 +236,10 @@ PolicyFile parse_policy_json(std::string_view text, const std::string& source) {
   if (!doc.is_object()) fail(source, "expected a JSON object at the top level");
   PolicyFile p;
   const json& fmt = require(doc, "format", "", source);
-  if (!fmt.is_string() || fmt.get<std::string>() != "keepaway-policy") fail(source, "format: expected \"keepaway-policy\"");
-  p.format_version = static_cast<int>(get_int(require(doc, "format_version", "", source), "format_version", source, -1000000, 1000000));
+  if (!fmt.is_string() || fmt.get<std::string>() != "keepaway-policy")
+    fail(source, "format: expected \"keepaway-policy\"");
+  p.format_version = static_cast<int>(
+      get_int(require(doc, "format_version", "", source), "format_version", source, -1000000, 1000000));
   if (p.format_version != PolicyFile::kFormatVersion) {
     fail(source, "format_version " + std::to_string(p.format_version) + " is not supported (expected 1)");
   }
@@ -232,10 +248,12 @@ PolicyFile parse_policy_json(std::string_view text, const std::string& source) {
   const json& sizes = require(doc, "layer_sizes", "", source);
   if (!sizes.is_array()) fail(source, "layer_sizes: expected an array of integers");
   for (std::size_t i = 0; i < sizes.size(); ++i) {
-    p.layer_sizes.push_back(static_cast<int>(get_int(sizes[i], "layer_sizes[" + std::to_string(i) + "]", source, 0, kMaxHidden)));
+    p.layer_sizes.push_back(
+        static_cast<int>(get_int(sizes[i], "layer_sizes[" + std::to_string(i) + "]", source, 0, kMaxHidden)));
   }
   if (auto it = doc.find("activation"); it != doc.end()) p.activation = get_activation(*it, "activation", source);
-  if (auto it = doc.find("output_activation"); it != doc.end()) p.output_activation = get_activation(*it, "output_activation", source);
+  if (auto it = doc.find("output_activation"); it != doc.end())
+    p.output_activation = get_activation(*it, "output_activation", source);
   // Shape checks before reading blocks, so the block errors can rely on layer_sizes.
   {
     PolicyFile shape = p;
@@ -257,21 +275,25 @@ PolicyFile parse_policy_json(std::string_view text, const std::string& source) {
   const json& blocks = require(doc, "blocks", "", source);
   if (!blocks.is_array()) fail(source, "blocks: expected an array");
   if (blocks.size() != static_cast<std::size_t>(p.keepers)) {
-    fail(source, "blocks: expected " + std::to_string(p.keepers) + " blocks (one per keeper), got " + std::to_string(blocks.size()));
+    fail(source, "blocks: expected " + std::to_string(p.keepers) + " blocks (one per keeper), got " +
+                     std::to_string(blocks.size()));
   }
   for (std::size_t b = 0; b < blocks.size(); ++b) {
     const std::string where = "blocks[" + std::to_string(b) + "]";
     const json& jb = blocks[b];
     if (!jb.is_object()) fail(source, where + ": expected an object");
     KeeperBlock blk;
-    blk.uniform = static_cast<int>(get_int(require(jb, "uniform", where, source), where + ".uniform", source, 1, p.keepers));
+    blk.uniform =
+        static_cast<int>(get_int(require(jb, "uniform", where, source), where + ".uniform", source, 1, p.keepers));
     const json& layers = require(jb, "layers", where, source);
     if (!layers.is_array()) fail(source, where + ".layers: expected an array");
     if (layers.size() + 1 != p.layer_sizes.size()) {
-      fail(source, where + ".layers: expected " + std::to_string(p.layer_sizes.size() - 1) + " layers, got " + std::to_string(layers.size()));
+      fail(source, where + ".layers: expected " + std::to_string(p.layer_sizes.size() - 1) + " layers, got " +
+                       std::to_string(layers.size()));
     }
     for (std::size_t l = 0; l < layers.size(); ++l) {
-      blk.layers.push_back(parse_layer(layers[l], p.layer_sizes[l], p.layer_sizes[l + 1], where + ".layers[" + std::to_string(l) + "]", source));
+      blk.layers.push_back(parse_layer(layers[l], p.layer_sizes[l], p.layer_sizes[l + 1],
+                                       where + ".layers[" + std::to_string(l) + "]", source));
     }
     p.blocks.push_back(std::move(blk));
   }
@@ -283,10 +305,12 @@ PolicyFile parse_policy_json(std::string_view text, const std::string& source) {
       p.provenance.trainer_seed = f->get<std::uint64_t>();
     }
     if (auto f = pv.find("generation"); f != pv.end()) {
-      p.provenance.generation = static_cast<int>(get_int(*f, "provenance.generation", source, 0, std::numeric_limits<int>::max()));
+      p.provenance.generation =
+          static_cast<int>(get_int(*f, "provenance.generation", source, 0, std::numeric_limits<int>::max()));
     }
     if (auto f = pv.find("fitness"); f != pv.end()) p.provenance.fitness = get_number(*f, "provenance.fitness", source);
-    for (auto [key, member] : {std::pair{"command", &p.provenance.command}, std::pair{"created", &p.provenance.created}}) {
+    for (auto [key, member] :
+         {std::pair{"command", &p.provenance.command}, std::pair{"created", &p.provenance.created}}) {
       if (auto f = pv.find(key); f != pv.end()) {
         if (!f->is_string()) fail(source, std::string("provenance.") + key + ": expected a string");
         *member = f->get<std::string>();
@@ -297,7 +321,8 @@ PolicyFile parse_policy_json(std::string_view text, const std::string& source) {
       p.provenance.parameters = *f;
     }
   }
-  std::sort(p.blocks.begin(), p.blocks.end(), [](const KeeperBlock& a, const KeeperBlock& b) { return a.uniform < b.uniform; });
+  std::sort(p.blocks.begin(), p.blocks.end(),
+            [](const KeeperBlock& a, const KeeperBlock& b) { return a.uniform < b.uniform; });
   validate_policy(p, source);
   return p;
 }
@@ -312,7 +337,8 @@ std::string policy_to_json(const PolicyFile& p) {
   doc["layer_sizes"] = p.layer_sizes;
   doc["activation"] = std::string(activation_name(p.activation));
   doc["output_activation"] = std::string(activation_name(p.output_activation));
-  if (p.input_scaling) doc["input_scaling"] = json{{"offset", p.input_scaling->offset}, {"scale", p.input_scaling->scale}};
+  if (p.input_scaling)
+    doc["input_scaling"] = json{{"offset", p.input_scaling->offset}, {"scale", p.input_scaling->scale}};
   json blocks = json::array();
   for (const auto& b : p.blocks) {
     json layers = json::array();

@@ -35,8 +35,8 @@ struct DenseLayer {
 
 /// The network of one keeper, chosen by its uniform number.
 struct KeeperBlock {
-  int uniform = 0;                ///< 1..keepers
-  std::vector<DenseLayer> layers; ///< one per consecutive pair of layer_sizes
+  int uniform = 0;                 ///< 1..keepers
+  std::vector<DenseLayer> layers;  ///< one per consecutive pair of layer_sizes
   bool operator==(const KeeperBlock&) const = default;
 };
 
@@ -51,9 +51,9 @@ struct InputScaling {
 struct Provenance {
   std::optional<std::uint64_t> trainer_seed;
   std::optional<int> generation;
-  std::optional<double> fitness;  ///< mean episode duration, s
-  std::string command;            ///< command line that produced the file
-  std::string created;            ///< ISO 8601 time stamp
+  std::optional<double> fitness;                         ///< mean episode duration, s
+  std::string command;                                   ///< command line that produced the file
+  std::string created;                                   ///< ISO 8601 time stamp
   nlohmann::json parameters = nlohmann::json::object();  ///< trainer parameters, verbatim
   bool operator==(const Provenance&) const = default;
 };
@@ -64,8 +64,8 @@ struct PolicyFile {
   int format_version = kFormatVersion;
   int keepers = 3;
   int takers = 2;
-  std::vector<int> layer_sizes;  ///< inputs, hidden..., outputs
-  Activation activation = Activation::kTanh;         ///< hidden layers
+  std::vector<int> layer_sizes;               ///< inputs, hidden..., outputs
+  Activation activation = Activation::kTanh;  ///< hidden layers
   Activation output_activation = Activation::kLinear;
   std::optional<InputScaling> input_scaling;
   std::vector<KeeperBlock> blocks;  ///< one per keeper, sorted by uniform number after load

@@ -17,7 +17,8 @@ RunEnd run_agent(KeepawayAgent& agent, rcss::client::DatagramChannel& channel, c
       if (options.stop && options.stop->load()) return RunEnd::kStopped;
       if (std::chrono::steady_clock::now() > limit) {
         throw std::runtime_error("--join-after: " + options.join_after.string() + " did not appear within " +
-                                 std::to_string(options.join_wait_limit.count()) + " ms (did the previous player join?)");
+                                 std::to_string(options.join_wait_limit.count()) +
+                                 " ms (did the previous player join?)");
       }
       std::this_thread::sleep_for(std::chrono::milliseconds(1));
     }
@@ -58,8 +59,10 @@ RunEnd run_agent(KeepawayAgent& agent, rcss::client::DatagramChannel& channel, c
     if (!signalled && agent.initialised() && in.starts_with("(think)") && ++thinks >= options.signal_after_thinks) {
       signalled = true;
       if (agent.world().time() > 0) {
-        log.warn("the next player joins after kick-off (game time {}): its see timer is not where the join chain "
-                 "puts it", agent.world().time());
+        log.warn(
+            "the next player joins after kick-off (game time {}): its see timer is not where the join chain "
+            "puts it",
+            agent.world().time());
       }
       std::ofstream(options.signal_file) << thinks << "\n";
       if (!std::filesystem::exists(options.signal_file)) {

@@ -9,11 +9,13 @@ namespace keepaway {
 
 SarsaLearner::SarsaLearner(TileCodingLayout layout, SarsaParams params) : coder_(std::move(layout)), params_(params) {
   auto in01 = [](double x) { return x >= 0.0 && x <= 1.0; };
-  if (!(params_.alpha > 0.0) || !std::isfinite(params_.alpha)) throw std::invalid_argument("sarsa: alpha must be positive");
+  if (!(params_.alpha > 0.0) || !std::isfinite(params_.alpha))
+    throw std::invalid_argument("sarsa: alpha must be positive");
   if (!in01(params_.gamma) || !in01(params_.lambda) || !in01(params_.epsilon)) {
     throw std::invalid_argument("sarsa: gamma, lambda and epsilon must be within [0, 1]");
   }
-  if (!(params_.min_trace > 0.0) || params_.min_trace > 1.0) throw std::invalid_argument("sarsa: min_trace must be in (0, 1]");
+  if (!(params_.min_trace > 0.0) || params_.min_trace > 1.0)
+    throw std::invalid_argument("sarsa: min_trace must be in (0, 1]");
   weights_.assign(coder_.layout().memory, 0.0);
   tiles_.resize(static_cast<std::size_t>(coder_.layout().actions * coder_.tiles_per_action()));
   q_.assign(static_cast<std::size_t>(coder_.layout().actions), 0.0);
@@ -21,7 +23,8 @@ SarsaLearner::SarsaLearner(TileCodingLayout layout, SarsaParams params) : coder_
 
 void SarsaLearner::set_weights(std::vector<double> w) {
   if (w.size() != weights_.size()) {
-    throw std::invalid_argument("sarsa: " + std::to_string(w.size()) + " weights for a memory of " + std::to_string(weights_.size()));
+    throw std::invalid_argument("sarsa: " + std::to_string(w.size()) + " weights for a memory of " +
+                                std::to_string(weights_.size()));
   }
   weights_ = std::move(w);
 }

@@ -10,15 +10,18 @@ namespace {
 SarsaWeightsFile header_for(const std::filesystem::path& path, int keepers, int takers, bool learn, int uniform) {
   const std::string source = path.string();
   if (!std::filesystem::exists(path)) {
-    if (!learn) throw PolicyFileError(source, "does not exist (learn weights first: --learn, or build/bin/learn_sarsa)");
+    if (!learn)
+      throw PolicyFileError(source, "does not exist (learn weights first: --learn, or build/bin/learn_sarsa)");
     return classic_sarsa_file(keepers, takers);
   }
   SarsaWeightsFile f = load_sarsa_file(path);
   if (f.keepers != keepers || f.takers != takers) {
-    throw PolicyFileError(source, "holds " + std::to_string(f.keepers) + "v" + std::to_string(f.takers) + " weights, the match is " +
-                                      std::to_string(keepers) + "v" + std::to_string(takers));
+    throw PolicyFileError(source, "holds " + std::to_string(f.keepers) + "v" + std::to_string(f.takers) +
+                                      " weights, the match is " + std::to_string(keepers) + "v" +
+                                      std::to_string(takers));
   }
-  if (!learn && !find_table(f, uniform)) throw PolicyFileError(source, "has no table for keeper " + std::to_string(uniform));
+  if (!learn && !find_table(f, uniform))
+    throw PolicyFileError(source, "has no table for keeper " + std::to_string(uniform));
   return f;
 }
 
@@ -71,7 +74,8 @@ void SarsaPolicy::on_episode_end(double reward_s) {
 
 void SarsaPolicy::flush() {
   if (!dirty_) return;
-  save_sarsa_table(path_, header_, make_sarsa_table(uniform_, episodes_, updates_before_ + learner_.updates(), learner_.weights()));
+  save_sarsa_table(path_, header_,
+                   make_sarsa_table(uniform_, episodes_, updates_before_ + learner_.updates(), learner_.weights()));
   dirty_ = false;
   unsaved_episodes_ = 0;
 }

@@ -32,8 +32,8 @@ struct SarsaWeightsFile {
   int format_version = 1;
   int keepers = 3;
   int takers = 2;
-  TileCodingLayout layout;       ///< widths, tilings, memory, actions (= keepers)
-  SarsaParams params;            ///< the parameters the tables were learned with
+  TileCodingLayout layout;         ///< widths, tilings, memory, actions (= keepers)
+  SarsaParams params;              ///< the parameters the tables were learned with
   std::vector<SarsaTable> tables;  ///< by uniform number, each at most once
   bool operator==(const SarsaWeightsFile&) const = default;
 };

@@ -44,7 +44,8 @@ std::string encode_say(const SayInfo& info) {
   put2(s, info.ball_pos.y, kYMax);
   put1(s, info.ball_vel.x, kVMax);
   put1(s, info.ball_vel.y, kVMax);
-  const int self = quantise(info.self_pos.x, kXMax, kSelfLevels) * kSelfLevels + quantise(info.self_pos.y, kYMax, kSelfLevels);
+  const int self =
+      quantise(info.self_pos.x, kXMax, kSelfLevels) * kSelfLevels + quantise(info.self_pos.y, kYMax, kSelfLevels);
   s += kDigits[static_cast<std::size_t>(self / (kBase * kBase))];
   s += kDigits[static_cast<std::size_t>(self / kBase % kBase)];
   s += kDigits[static_cast<std::size_t>(self % kBase)];
@@ -66,7 +67,8 @@ std::optional<SayInfo> decode_say(std::string_view text) {
   info.ball_vel = {dequantise(d[4], kVMax, kBase), dequantise(d[5], kVMax, kBase)};
   const int self = (d[6] * kBase + d[7]) * kBase + d[8];
   if (self >= kSelfLevels * kSelfLevels || d[9] > kMaxSayBallAge * 2 + 1) return std::nullopt;
-  info.self_pos = {dequantise(self / kSelfLevels, kXMax, kSelfLevels), dequantise(self % kSelfLevels, kYMax, kSelfLevels)};
+  info.self_pos = {dequantise(self / kSelfLevels, kXMax, kSelfLevels),
+                   dequantise(self % kSelfLevels, kYMax, kSelfLevels)};
   info.ball_age = d[9] / 2;
   info.kicked = d[9] % 2 == 1;
   return info;

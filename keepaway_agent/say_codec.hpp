@@ -16,10 +16,10 @@ using rcss::protocol::Vec2;
 
 /// What one player tells its teammates each cycle, predicted for the cycle in which they hear it.
 struct SayInfo {
-  Vec2 ball_pos;      ///< m, clamped to +-60 (x) and +-40 (y); resolution about 3 cm
-  Vec2 ball_vel;      ///< m/cycle, clamped to +-3; resolution about 0.1
-  Vec2 self_pos;      ///< m, the speaker's position; resolution about 0.25 m
-  int ball_age = 0;   ///< cycles since the speaker last saw the ball, 0..30 (clamped; with the flag it fills one digit)
+  Vec2 ball_pos;     ///< m, clamped to +-60 (x) and +-40 (y); resolution about 3 cm
+  Vec2 ball_vel;     ///< m/cycle, clamped to +-3; resolution about 0.1
+  Vec2 self_pos;     ///< m, the speaker's position; resolution about 0.25 m
+  int ball_age = 0;  ///< cycles since the speaker last saw the ball, 0..30 (clamped; with the flag it fills one digit)
   bool kicked = false;  ///< the speaker kicked the ball in the cycle it spoke
 };
 

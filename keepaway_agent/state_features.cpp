@@ -38,8 +38,12 @@ void compute_state_features(const StatePositions& pos, StateFeatures& out) {
     return k1.dist(pos.takers[static_cast<std::size_t>(a)]) < k1.dist(pos.takers[static_cast<std::size_t>(b)]);
   });
 
-  auto K = [&](int i) { return pos.keepers[static_cast<std::size_t>(out.keeper_order[static_cast<std::size_t>(i - 1)])]; };
-  auto T = [&](int j) { return pos.takers[static_cast<std::size_t>(out.taker_order[static_cast<std::size_t>(j - 1)])]; };
+  auto K = [&](int i) {
+    return pos.keepers[static_cast<std::size_t>(out.keeper_order[static_cast<std::size_t>(i - 1)])];
+  };
+  auto T = [&](int j) {
+    return pos.takers[static_cast<std::size_t>(out.taker_order[static_cast<std::size_t>(j - 1)])];
+  };
 
   const FeatureLayout L{n, t};
   out.values.assign(static_cast<std::size_t>(L.size()), 0.0);

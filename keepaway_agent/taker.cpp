@@ -16,8 +16,8 @@ namespace {
 constexpr double kTakerHoldDist_m = 0.3 + 0.085 + 0.3 * 0.7;
 
 constexpr double kMarkDist_m = 4.0;
-constexpr double kResetInward_m = 1.5;       // mean inward shift of a taker's start position after a reset
-constexpr double kHeldReach = 1.5;           // a keeper this many kickable distances from the ball still controls it
+constexpr double kResetInward_m = 1.5;  // mean inward shift of a taker's start position after a reset
+constexpr double kHeldReach = 1.5;      // a keeper this many kickable distances from the ball still controls it
 
 }  // namespace
 

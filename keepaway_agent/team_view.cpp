@@ -32,7 +32,9 @@ std::vector<PlayerSpot> confident_teammates(const WorldModel& wm, double min_con
   return out;
 }
 
-std::vector<PlayerSpot> confident_opponents(const WorldModel& wm, double min_conf) { return confident(wm.opponents(), min_conf); }
+std::vector<PlayerSpot> confident_opponents(const WorldModel& wm, double min_conf) {
+  return confident(wm.opponents(), min_conf);
+}
 
 std::vector<Vec2> positions(const std::vector<PlayerSpot>& spots) {
   std::vector<Vec2> out;
@@ -56,7 +58,8 @@ bool pass_cone_blocked(Vec2 from, Vec2 to, const std::vector<Vec2>& opponents) {
   return false;
 }
 
-Vec2 get_open_point(const Region& region, Vec2 pass_from, const std::vector<Vec2>& others, const std::vector<Vec2>& opponents) {
+Vec2 get_open_point(const Region& region, Vec2 pass_from, const std::vector<Vec2>& others,
+                    const std::vector<Vec2>& opponents) {
   constexpr double kBorder = 0.15;
   const double hx = region.length_m * (0.5 - kBorder), hy = region.width_m * (0.5 - kBorder);
   Vec2 best_open, best_any;

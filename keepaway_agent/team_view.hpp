@@ -35,8 +35,10 @@ std::vector<PlayerSpot> confident_opponents(const WorldModel& wm, double min_con
 std::vector<Vec2> positions(const std::vector<PlayerSpot>& spots);
 
 /// The get-open point: the least congested of a 5 x 5 grid with a 15 % border whose pass cone from `pass_from` has
-/// no opponent (lateral distance < 0.3 x distance along the line); the least congested overall when every cone is blocked.
-Vec2 get_open_point(const Region& region, Vec2 pass_from, const std::vector<Vec2>& others, const std::vector<Vec2>& opponents);
+/// no opponent (lateral distance < 0.3 x distance along the line); the least congested overall when every cone is
+/// blocked.
+Vec2 get_open_point(const Region& region, Vec2 pass_from, const std::vector<Vec2>& others,
+                    const std::vector<Vec2>& opponents);
 
 /// True when an opponent lies in the cone from `from` to `to` (lateral distance < 0.3 x distance along the line).
 bool pass_cone_blocked(Vec2 from, Vec2 to, const std::vector<Vec2>& opponents);

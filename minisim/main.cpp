@@ -54,8 +54,9 @@ int main(int argc, char** argv) {
   auto log = make_logger("minisim");
   const std::tm start_time = local_time_now();  // rcssserver's start time: dated log names, the result line
   try {
-    const std::uint64_t seed = config.seed ? *config.seed : (static_cast<std::uint64_t>(std::random_device{}()) << 31) ^
-                                                                std::random_device{}();
+    const std::uint64_t seed =
+        config.seed ? *config.seed
+                    : (static_cast<std::uint64_t>(std::random_device{}()) << 31) ^ std::random_device{}();
     log->info("minisim seed {}", seed);
     config.player.random_seed = static_cast<int>(seed & 0x7fffffff);
     const MatchParams params = MatchParams::build(config.server, config.player, seed);
@@ -86,7 +87,8 @@ int main(int argc, char** argv) {
       srv.set_game_log(game_log);
       log->info("game log {}", game_log->path());
     }
-    log->info("{} mode, {} ms cycles{}", params.server.synch_mode ? "synchronous" : "real-time", params.server.simulator_step,
+    log->info("{} mode, {} ms cycles{}", params.server.synch_mode ? "synchronous" : "real-time",
+              params.server.simulator_step,
               config.max_episodes > 0 ? ", stopping after " + std::to_string(config.max_episodes) + " episodes" : "");
     front.run(srv);
     if (game_log) log->info("game log written to {}", game_log->finish(srv.simulation()));

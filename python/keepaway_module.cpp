@@ -14,8 +14,8 @@
 
 #include "keepaway_agent/join_gaps.hpp"
 #include "keepaway_agent/policy.hpp"
-#include "trainer/classic_setup.hpp"
 #include "keepaway_agent/policy_file.hpp"
+#include "trainer/classic_setup.hpp"
 #include "trainer/inprocess/keepaway_env.hpp"
 #include "trainer/inprocess/match_setup.hpp"
 #include "trainer/inprocess/policy_evaluation.hpp"
@@ -33,8 +33,9 @@ py::array_t<double> to_array(const std::vector<double>& v) {
   return a;
 }
 
-EnvOptions env_options(int keepers, int takers, double width, double length, int learner, const std::vector<int>& learners,
-                       const std::string& others, double max_episode_seconds, const std::vector<std::string>& server_args) {
+EnvOptions env_options(int keepers, int takers, double width, double length, int learner,
+                       const std::vector<int>& learners, const std::string& others, double max_episode_seconds,
+                       const std::vector<std::string>& server_args) {
   EnvOptions o;
   o.setup.keepers = keepers;
   o.setup.takers = takers;
@@ -48,7 +49,9 @@ EnvOptions env_options(int keepers, int takers, double width, double length, int
   const double cycle_s = trainer::cycle_seconds(trainer::inprocess::classic_server_tokens(o.setup));
   o.max_episode_cycles = std::max(1L, std::lround(max_episode_seconds / cycle_s));
   (void)keepaway::make_policy(others, keepers, takers, 1);  // a bad spec fails here, not in the match thread
-  o.other_keepers = [others, keepers, takers](int unum) { return keepaway::make_policy(others, keepers, takers, unum); };
+  o.other_keepers = [others, keepers, takers](int unum) {
+    return keepaway::make_policy(others, keepers, takers, unum);
+  };
   return o;
 }
 
@@ -148,11 +151,13 @@ class VecEnv {
   };
   Step step(const std::vector<int>& actions) {
     if (actions.size() != envs_.size()) {
-      throw std::invalid_argument("step: " + std::to_string(actions.size()) + " actions for " + std::to_string(envs_.size()) + " envs");
+      throw std::invalid_argument("step: " + std::to_string(actions.size()) + " actions for " +
+                                  std::to_string(envs_.size()) + " envs");
     }
     for (std::size_t i = 0; i < envs_.size(); ++i) {
       if (actions[i] < 0 || actions[i] >= envs_[i]->action_count()) {
-        throw std::out_of_range("action " + std::to_string(actions[i]) + " of env " + std::to_string(i) + " is out of range");
+        throw std::out_of_range("action " + std::to_string(actions[i]) + " of env " + std::to_string(i) +
+                                " is out of range");
       }
     }
     for (std::size_t i = 0; i < envs_.size(); ++i) envs_[i]->step_async(actions[i]);
@@ -188,9 +193,10 @@ py::array_t<double> to_matrix(const std::vector<std::vector<double>>& rows, std:
   return a;
 }
 
-trainer::inprocess::PolicyEvaluation evaluation(const std::string& policy, trainer::inprocess::KeeperPolicyFactory factory,
-                                                int episodes, std::uint64_t seed, int jobs, int episodes_per_match,
-                                                int keepers, int takers, const std::string& join_cycles,
+trainer::inprocess::PolicyEvaluation evaluation(const std::string& policy,
+                                                trainer::inprocess::KeeperPolicyFactory factory, int episodes,
+                                                std::uint64_t seed, int jobs, int episodes_per_match, int keepers,
+                                                int takers, const std::string& join_cycles,
                                                 const std::vector<std::string>& server_args) {
   trainer::inprocess::PolicyEvaluation e;
   e.policy = policy;
@@ -223,15 +229,17 @@ PYBIND11_MODULE(_keepaway, m) {
   py::class_<KeepawayEnv>(m, "Env")
       .def(py::init(&make_env), py::arg("keepers") = 3, py::arg("takers") = 2, py::arg("width") = 20.0,
            py::arg("length") = 20.0, py::arg("learner") = 1, py::arg("learners") = std::vector<int>{},
-           py::arg("others") = "hand",
-           py::arg("max_episode_seconds") = 300.0, py::arg("server_args") = std::vector<std::string>{})
+           py::arg("others") = "hand", py::arg("max_episode_seconds") = 300.0,
+           py::arg("server_args") = std::vector<std::string>{})
       .def_property_readonly("action_count", &KeepawayEnv::action_count)
       .def_property_readonly("observation_size", &KeepawayEnv::observation_size)
       .def_property_readonly("decision_cycle", &KeepawayEnv::decision_cycle)
       .def_property_readonly("decider", &KeepawayEnv::decider)
       .def_property_readonly("learners", &KeepawayEnv::learners)
-      .def("frame", [](const KeepawayEnv& env) { return frame_dict(env.frame()); },
-           "ground truth at the last event: cycle, ball (x, y), region (length, width), players rows (keeper, unum, x, y, body)")
+      .def(
+          "frame", [](const KeepawayEnv& env) { return frame_dict(env.frame()); },
+          "ground truth at the last event: cycle, ball (x, y), region (length, width), players rows (keeper, unum, x, "
+          "y, body)")
       .def(
           "reset",
           [](KeepawayEnv& env, std::uint64_t seed) {
@@ -254,19 +262,23 @@ PYBIND11_MODULE(_keepaway, m) {
               py::gil_scoped_release free;
               r = env.step(action);
             }
-            return py::make_tuple(to_array(r.observation), r.reward, r.terminated, r.truncated, r.decider, rewards_dict(r));
+            return py::make_tuple(to_array(r.observation), r.reward, r.terminated, r.truncated, r.decider,
+                                  rewards_dict(r));
           },
           py::arg("action"), "(observation, reward_s, terminated, truncated, next decider, {keeper: reward_s})");
 
   py::class_<VecEnv>(m, "VecEnv")
-      .def(py::init([](int n, int keepers, int takers, double width, double length, int learner, const std::string& others,
-                       double max_episode_seconds, const std::vector<std::string>& server_args, std::uint64_t seed) {
+      .def(py::init([](int n, int keepers, int takers, double width, double length, int learner,
+                       const std::string& others, double max_episode_seconds,
+                       const std::vector<std::string>& server_args, std::uint64_t seed) {
              return std::make_unique<VecEnv>(
-                 n, env_options(keepers, takers, width, length, learner, {}, others, max_episode_seconds, server_args), seed);
+                 n, env_options(keepers, takers, width, length, learner, {}, others, max_episode_seconds, server_args),
+                 seed);
            }),
-           py::arg("n"), py::arg("keepers") = 3, py::arg("takers") = 2, py::arg("width") = 20.0, py::arg("length") = 20.0,
-           py::arg("learner") = 1, py::arg("others") = "hand", py::arg("max_episode_seconds") = 300.0,
-           py::arg("server_args") = std::vector<std::string>{}, py::arg("seed") = 0)
+           py::arg("n"), py::arg("keepers") = 3, py::arg("takers") = 2, py::arg("width") = 20.0,
+           py::arg("length") = 20.0, py::arg("learner") = 1, py::arg("others") = "hand",
+           py::arg("max_episode_seconds") = 300.0, py::arg("server_args") = std::vector<std::string>{},
+           py::arg("seed") = 0)
       .def_property_readonly("n", &VecEnv::size)
       .def_property_readonly("observation_size", [](const VecEnv& v) { return v.env(0).observation_size(); })
       .def_property_readonly("action_count", [](const VecEnv& v) { return v.env(0).action_count(); })
@@ -303,8 +315,8 @@ PYBIND11_MODULE(_keepaway, m) {
               truncated.mutable_at(i) = r.truncated;
               final_obs.push_back(r.observation);
             }
-            return py::make_tuple(to_matrix(s.next_obs, cols), rewards, terminated, truncated, to_matrix(final_obs, cols),
-                                  s.seeds);
+            return py::make_tuple(to_matrix(s.next_obs, cols), rewards, terminated, truncated,
+                                  to_matrix(final_obs, cols), s.seeds);
           },
           py::arg("actions"),
           "(observations, rewards, terminated, truncated, final observations, episode seeds); ended envs reset");
@@ -319,7 +331,8 @@ PYBIND11_MODULE(_keepaway, m) {
       py::arg("policy"), py::arg("episodes") = 1000, py::arg("seed") = 1, py::arg("jobs") = 1,
       py::arg("episodes_per_match") = 50, py::arg("keepers") = 3, py::arg("takers") = 2,
       py::arg("join_cycles") = "seeded", py::arg("server_args") = std::vector<std::string>{},
-      "episode durations (s) of a keeper policy (hand, random, hold, nn:FILE, sarsa:FILE), as evaluate_policy plays them");
+      "episode durations (s) of a keeper policy (hand, random, hold, nn:FILE, sarsa:FILE), as evaluate_policy plays "
+      "them");
 
   m.def(
       "evaluate_callable",
@@ -369,8 +382,7 @@ PYBIND11_MODULE(_keepaway, m) {
       "(hours, durations_s) of build/bin/learn_sarsa's run: every keeper learns with Sarsa(lambda) into `weights`");
 
   m.def(
-      "policy_json",
-      [](const std::string& path) { return keepaway::policy_to_json(keepaway::load_policy_file(path)); },
+      "policy_json", [](const std::string& path) { return keepaway::policy_to_json(keepaway::load_policy_file(path)); },
       py::arg("path"), "a policy file (policies/FORMAT.md), validated, as JSON text");
   m.def(
       "save_policy_json",
@@ -378,5 +390,4 @@ PYBIND11_MODULE(_keepaway, m) {
         keepaway::save_policy_file(path, keepaway::parse_policy_json(text, path));
       },
       py::arg("path"), py::arg("text"), "validates policy JSON text and writes it to path");
-
 }

@@ -5,14 +5,14 @@
 
 #include <stdexcept>
 
-
 namespace rcss::client {
 
 void validate(const PlayerClientOptions& o) {
   if (o.version < 12 || o.version > 19)
     throw std::invalid_argument("version " + std::to_string(o.version) + " is not supported (allowed: 12 to 19)");
   if (o.team_name.empty() || o.team_name.find_first_of(" ()\"") != std::string::npos)
-    throw std::invalid_argument("team name '" + o.team_name + "' must be non-empty without spaces, quotes or parentheses");
+    throw std::invalid_argument("team name '" + o.team_name +
+                                "' must be non-empty without spaces, quotes or parentheses");
   if (o.server_timeout.count() <= 0)
     throw std::invalid_argument("server timeout " + std::to_string(o.server_timeout.count()) + " ms must be positive");
 }
@@ -143,8 +143,8 @@ RunResult PlayerClient::run() {
     }
     if (!channel_.receive(buffer_, options_.server_timeout)) {
       if (!channel_.is_open()) return {RunResult::Reason::kChannelClosed, "channel closed"};
-      const std::string text = connected_ ? "server went away: no datagram for " + secs()
-                                          : "no reply from the server after " + secs();
+      const std::string text =
+          connected_ ? "server went away: no datagram for " + secs() : "no reply from the server after " + secs();
       log_->info("{}", text);
       return {RunResult::Reason::kServerGone, text};
     }

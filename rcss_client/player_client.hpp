@@ -19,11 +19,11 @@ namespace rcss::client {
 
 /// How the client connects and how long it waits.
 struct PlayerClientOptions {
-  std::string team_name = "Keepers";            ///< sent in (init TEAM ...)
-  int version = 15;                             ///< protocol version, 12 to 19
-  bool goalie = false;                          ///< adds (goalie) to the init
+  std::string team_name = "Keepers";               ///< sent in (init TEAM ...)
+  int version = 15;                                ///< protocol version, 12 to 19
+  bool goalie = false;                             ///< adds (goalie) to the init
   std::chrono::milliseconds server_timeout{5000};  ///< run(): no datagram this long means the server went away
-  WorldModelOptions world;                      ///< tuning of the world model
+  WorldModelOptions world;                         ///< tuning of the world model
 };
 
 /// Checks the options; throws std::invalid_argument naming the field and the allowed range.
@@ -36,12 +36,12 @@ using ObserveFn = std::function<void(const protocol::Message&, const WorldModel&
 
 /// Counters of what happened, for logs and tests.
 struct ClientStats {
-  long datagrams = 0;        ///< received
-  long decode_errors = 0;    ///< dropped: did not decode (logged at warn)
-  long server_errors = 0;    ///< (error ...) replies
-  long server_warnings = 0;  ///< (warning ...) replies
-  long decisions = 0;        ///< DecideFn calls
-  long sent = 0;             ///< datagrams sent
+  long datagrams = 0;              ///< received
+  long decode_errors = 0;          ///< dropped: did not decode (logged at warn)
+  long server_errors = 0;          ///< (error ...) replies
+  long server_warnings = 0;        ///< (warning ...) replies
+  long decisions = 0;              ///< DecideFn calls
+  long sent = 0;                   ///< datagrams sent
   long dropped_body_commands = 0;  ///< extra body commands of one cycle not sent
 };
 

@@ -32,7 +32,9 @@ Image from_surface(cairo_surface_t* s) {
     const auto* row = reinterpret_cast<const std::uint32_t*>(data + static_cast<std::ptrdiff_t>(y) * stride);
     for (int x = 0; x < img.width; ++x) {
       const std::uint32_t p = row[x];  // CAIRO_FORMAT_RGB24: 0x00RRGGBB in native order
-      auto* out = &img.rgb[(static_cast<std::size_t>(y) * static_cast<std::size_t>(img.width) + static_cast<std::size_t>(x)) * 3];
+      auto* out =
+          &img.rgb[(static_cast<std::size_t>(y) * static_cast<std::size_t>(img.width) + static_cast<std::size_t>(x)) *
+                   3];
       out[0] = static_cast<std::uint8_t>(p >> 16);
       out[1] = static_cast<std::uint8_t>(p >> 8);
       out[2] = static_cast<std::uint8_t>(p);
@@ -71,7 +73,8 @@ void text(cairo_t* cr, Vec2 at, const std::string& s, double size, std::uint32_t
 }  // namespace
 
 std::uint32_t Image::at(int x, int y) const {
-  const auto* p = &rgb.at((static_cast<std::size_t>(y) * static_cast<std::size_t>(width) + static_cast<std::size_t>(x)) * 3);
+  const auto* p =
+      &rgb.at((static_cast<std::size_t>(y) * static_cast<std::size_t>(width) + static_cast<std::size_t>(x)) * 3);
   return (std::uint32_t{p[0]} << 16) | (std::uint32_t{p[1]} << 8) | p[2];
 }
 
@@ -82,7 +85,8 @@ Vec2 to_pixel(const Scene& scene, const View& view, Vec2 f) {
 
 Image paint(const Scene& scene, const View& view) {
   const int w = static_cast<int>(std::lround((scene.region_length_m + 2 * view.margin_m) * view.pixels_per_m));
-  const int h = view.caption_px + static_cast<int>(std::lround((scene.region_width_m + 2 * view.margin_m) * view.pixels_per_m));
+  const int h =
+      view.caption_px + static_cast<int>(std::lround((scene.region_width_m + 2 * view.margin_m) * view.pixels_per_m));
   if (w < 1 || h < 1 || w > 20000 || h > 20000) throw std::invalid_argument("render: picture size out of range");
   SurfacePtr surface(cairo_image_surface_create(CAIRO_FORMAT_RGB24, w, h), &cairo_surface_destroy);
   ContextPtr ctx(cairo_create(surface.get()), &cairo_destroy);
@@ -174,8 +178,11 @@ Image tile(const std::vector<Image>& images, int columns) {
     if (img.width != cw || img.height != ch) throw std::invalid_argument("render: tiles of different sizes");
     const int ox = (i % cols) * cw, oy = (i / cols) * ch;
     for (int y = 0; y < ch; ++y) {
-      std::copy_n(&img.rgb[static_cast<std::size_t>(y) * static_cast<std::size_t>(cw) * 3], static_cast<std::size_t>(cw) * 3,
-                  &out.rgb[(static_cast<std::size_t>(oy + y) * static_cast<std::size_t>(out.width) + static_cast<std::size_t>(ox)) * 3]);
+      std::copy_n(&img.rgb[static_cast<std::size_t>(y) * static_cast<std::size_t>(cw) * 3],
+                  static_cast<std::size_t>(cw) * 3,
+                  &out.rgb[(static_cast<std::size_t>(oy + y) * static_cast<std::size_t>(out.width) +
+                            static_cast<std::size_t>(ox)) *
+                           3]);
     }
   }
   return out;

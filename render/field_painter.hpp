@@ -22,8 +22,8 @@ inline constexpr std::uint32_t kBelief = 0xffd200;
 /// Size and scale of a picture.
 struct View {
   double pixels_per_m = 20.0;
-  double margin_m = 3.0;   ///< grass around the region
-  int caption_px = 22;     ///< a band above the field for the caption (0: none)
+  double margin_m = 3.0;  ///< grass around the region
+  int caption_px = 22;    ///< a band above the field for the caption (0: none)
 };
 
 /// An RGB image, row-major, 3 bytes a pixel.

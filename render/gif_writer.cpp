@@ -24,7 +24,8 @@ std::vector<GifColorType> palette() {
   for (int r = 0; r < 6; ++r)
     for (int g = 0; g < 6; ++g)
       for (int b = 0; b < 6; ++b) {
-        p.push_back({static_cast<GifByteType>(r * 51), static_cast<GifByteType>(g * 51), static_cast<GifByteType>(b * 51)});
+        p.push_back(
+            {static_cast<GifByteType>(r * 51), static_cast<GifByteType>(g * 51), static_cast<GifByteType>(b * 51)});
       }
   for (std::uint32_t c : kExact) {
     p.push_back({static_cast<GifByteType>(c >> 16), static_cast<GifByteType>(c >> 8), static_cast<GifByteType>(c)});
@@ -56,7 +57,8 @@ void write_gif(const std::vector<Image>& frames, const std::filesystem::path& pa
   int error = 0;
   // giflib's own open makes the file private (0600): open it as other outputs are (0666 less the umask).
   const int fd = ::open(path.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0666);
-  if (fd < 0) throw std::runtime_error("render: " + path.string() + ": cannot open for writing: " + std::strerror(errno));
+  if (fd < 0)
+    throw std::runtime_error("render: " + path.string() + ": cannot open for writing: " + std::strerror(errno));
   GifFileType* gif = EGifOpenFileHandle(fd, &error);
   if (!gif) {
     ::close(fd);
@@ -76,7 +78,8 @@ void write_gif(const std::vector<Image>& frames, const std::filesystem::path& pa
     GraphicsControlBlock gcb{DISPOSAL_UNSPECIFIED, false, delay_cs, NO_TRANSPARENT_COLOR};
     GifByteType ext[4];
     EGifGCBToExtension(&gcb, ext);
-    ok = EGifPutExtension(gif, GRAPHICS_EXT_FUNC_CODE, 4, ext) == GIF_OK && EGifPutImageDesc(gif, 0, 0, w, h, false, nullptr) == GIF_OK;
+    ok = EGifPutExtension(gif, GRAPHICS_EXT_FUNC_CODE, 4, ext) == GIF_OK &&
+         EGifPutImageDesc(gif, 0, 0, w, h, false, nullptr) == GIF_OK;
     for (int y = 0; ok && y < h; ++y) {
       for (int x = 0; x < w; ++x) row[static_cast<std::size_t>(x)] = index_of(frames[i].at(x, y));
       ok = EGifPutLine(gif, row.data(), w) == GIF_OK;

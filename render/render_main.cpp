@@ -28,10 +28,11 @@ int main(int argc, char** argv) {
   bool longest = false;
   int every = 1, columns = 6, delay_ms = 100;
   render::View view;
-  CLI::App app{"render: pictures of a keepaway match from its game log (rcssserver 15.0.1's version-5 .rcg, written by "
-               "rcssserver or minisim): the region, keepers (blue) and takers (red) with their numbers and body "
-               "directions, the ball (white) and its trail, the cycle and the episode's end; with --beliefs, that "
-               "player's believed ball and players (yellow rings, joined to the truth)."};
+  CLI::App app{
+      "render: pictures of a keepaway match from its game log (rcssserver 15.0.1's version-5 .rcg, written by "
+      "rcssserver or minisim): the region, keepers (blue) and takers (red) with their numbers and body "
+      "directions, the ball (white) and its trail, the cycle and the episode's end; with --beliefs, that "
+      "player's believed ball and players (yellow rings, joined to the truth)."};
   app.add_option("--game-log", game_log, "the .rcg game log")->required();
   app.add_option("--kwy", kwy, "the match's .kwy episode log (for --episode, --longest and episode captions)");
   app.add_option("--beliefs", beliefs, "a player's debug log (keepaway_player --log-level debug) to draw its beliefs");
@@ -42,11 +43,19 @@ int main(int argc, char** argv) {
   app.add_option("--png", png, "a PNG of the cycle (or of the range's first cycle)");
   app.add_option("--strip", strip, "a PNG strip of the episode or range: every --every-th cycle, --columns a row");
   app.add_option("--gif", gif, "an animated GIF of the episode or range: one frame per --every cycles");
-  app.add_option("--every", every, "cycles between the frames of a strip or GIF")->capture_default_str()->check(CLI::Range(1, 10000));
+  app.add_option("--every", every, "cycles between the frames of a strip or GIF")
+      ->capture_default_str()
+      ->check(CLI::Range(1, 10000));
   app.add_option("--columns", columns, "pictures per row of a strip")->capture_default_str()->check(CLI::Range(1, 100));
-  app.add_option("--delay-ms", delay_ms, "time a GIF frame shows (ms; GIFs count in 10 ms)")->capture_default_str()->check(CLI::Range(10, 10000));
-  app.add_option("--scale", view.pixels_per_m, "pixels per metre")->capture_default_str()->check(CLI::Range(2.0, 200.0));
-  app.add_option("--margin", view.margin_m, "metres of grass around the region")->capture_default_str()->check(CLI::Range(0.0, 50.0));
+  app.add_option("--delay-ms", delay_ms, "time a GIF frame shows (ms; GIFs count in 10 ms)")
+      ->capture_default_str()
+      ->check(CLI::Range(10, 10000));
+  app.add_option("--scale", view.pixels_per_m, "pixels per metre")
+      ->capture_default_str()
+      ->check(CLI::Range(2.0, 200.0));
+  app.add_option("--margin", view.margin_m, "metres of grass around the region")
+      ->capture_default_str()
+      ->check(CLI::Range(0.0, 50.0));
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
@@ -55,7 +64,8 @@ int main(int argc, char** argv) {
   const int selections = (cycle ? 1 : 0) + (episode ? 1 : 0) + (longest ? 1 : 0) + (cycles.empty() ? 0 : 1);
   if (selections != 1) return usage_error("give exactly one of --cycle, --episode, --longest and --cycles");
   if (png.empty() && strip.empty() && gif.empty()) return usage_error("give an output: --png, --strip or --gif");
-  if (cycle && (!strip.empty() || !gif.empty())) return usage_error("--cycle makes a --png; use --cycles A-B for a strip or GIF");
+  if (cycle && (!strip.empty() || !gif.empty()))
+    return usage_error("--cycle makes a --png; use --cycles A-B for a strip or GIF");
   if ((episode || longest) && kwy.empty()) return usage_error("--episode and --longest need the match's --kwy");
   int from = 0, to = 0;
   if (!cycles.empty()) {
@@ -100,13 +110,15 @@ int main(int argc, char** argv) {
       }
     }
     if (!span) {
-      return usage_error(longest ? "--kwy " + kwy + " has no episode" : "--episode " + std::to_string(*episode) + ": not in " + kwy);
+      return usage_error(longest ? "--kwy " + kwy + " has no episode"
+                                 : "--episode " + std::to_string(*episode) + ": not in " + kwy);
     }
     // The end cycle's show already has the referee's reset: the episode's last picture is the cycle before.
     from = span->start;
     to = std::max(span->start, span->end - 1);
     char buf[120];
-    std::snprintf(buf, sizeof buf, "episode %d (cycles %d-%d, %s)", span->episode, from, to, span->reason == 't' ? "taken" : "out");
+    std::snprintf(buf, sizeof buf, "episode %d (cycles %d-%d, %s)", span->episode, from, to,
+                  span->reason == 't' ? "taken" : "out");
     what = buf;
   } else {
     what = "cycles " + cycles;

@@ -69,7 +69,8 @@ std::optional<Scene> SceneBuilder::at(int time, std::optional<int> trail_from) c
   for (int t : times(from, time - 1)) sc.ball_trail.push_back(log_.show_at(t)->ball_pos);
   char caption[160];
   if (ep) {
-    std::snprintf(caption, sizeof caption, "episode %d  cycle %d  (%.1f s)", ep->episode, time, (time - ep->start) * cycle_s_);
+    std::snprintf(caption, sizeof caption, "episode %d  cycle %d  (%.1f s)", ep->episode, time,
+                  (time - ep->start) * cycle_s_);
     if (time == ep->end - 1) sc.ended = ep->reason == 't' ? "taken" : "out";
   } else {
     std::snprintf(caption, sizeof caption, "cycle %d", time);

@@ -7,8 +7,8 @@
 #include <vector>
 
 #include "keepaway_agent/belief_errors.hpp"
-#include "render/scene.hpp"
 #include "rcss_client/protocol/game_log_reader.hpp"
+#include "render/scene.hpp"
 #include "trainer/kwy_log.hpp"
 
 namespace render {
@@ -17,7 +17,7 @@ namespace render {
 struct EpisodeSpan {
   int episode = 0;
   int start = 0;
-  int end = 0;      ///< the cycle it ended at: that show has the referee's reset, so the last picture is end - 1
+  int end = 0;  ///< the cycle it ended at: that show has the referee's reset, so the last picture is end - 1
   char reason = 'o';
 };
 

@@ -14,9 +14,9 @@ namespace trainer {
 /// One evaluation: play `episodes` episodes with the keepers driven by `genome`.
 struct EvalRequest {
   const Genome* genome = nullptr;
-  int episodes = 0;         ///< episodes to play (>= 1)
-  std::uint64_t seed = 0;   ///< seed of the match (server and players derive theirs from it)
-  std::string label;        ///< names the evaluation in logs and errors, e.g. "g3-i17-nd"
+  int episodes = 0;        ///< episodes to play (>= 1)
+  std::uint64_t seed = 0;  ///< seed of the match (server and players derive theirs from it)
+  std::string label;       ///< names the evaluation in logs and errors, e.g. "g3-i17-nd"
   /// Non-empty: the keepers play this policy ("hand", "random", "hold", "nn:FILE") and `genome` is not used; for
   /// benchmarks beside the genomes. Evaluators of real matches support it; the fake one refuses it.
   std::string keeper_policy{};  // {}: brace-initialised requests may leave it out (-Wmissing-field-initializers)

@@ -35,7 +35,8 @@ EvaluatorSettings evaluator_settings_from_json(const nlohmann::json& j) {
   try {
     EvaluatorSettings s;
     s.kind = j.at("kind").get<std::string>();
-    if (s.kind != "process" && s.kind != "fake" && s.kind != "inprocess") throw std::invalid_argument("unknown evaluator \"" + s.kind + "\"");
+    if (s.kind != "process" && s.kind != "fake" && s.kind != "inprocess")
+      throw std::invalid_argument("unknown evaluator \"" + s.kind + "\"");
     ProcessEvaluatorOptions& p = s.process;
     p.server_cmd = j.at("server_cmd").get<std::vector<std::string>>();
     p.player_cmd = j.at("player_cmd").get<std::vector<std::string>>();
@@ -62,7 +63,8 @@ EvaluatorSettings evaluator_settings_from_json(const nlohmann::json& j) {
     s.final_episodes = j.value("final_episodes", 0);
     s.final_matches = j.value("final_matches", 10);
     s.final_rcssserver_cmd = j.value("final_rcssserver_cmd", std::vector<std::string>{});
-    if (s.final_episodes < 0 || s.final_matches < 1) throw std::invalid_argument("final_episodes/final_matches out of range");
+    if (s.final_episodes < 0 || s.final_matches < 1)
+      throw std::invalid_argument("final_episodes/final_matches out of range");
     return s;
   } catch (const nlohmann::json::exception& e) {
     throw std::invalid_argument(std::string("malformed evaluator settings: ") + e.what());

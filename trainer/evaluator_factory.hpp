@@ -5,8 +5,8 @@
 #include <string>
 #include <vector>
 
-#include <nlohmann/json.hpp>
 #include <spdlog/logger.h>
+#include <nlohmann/json.hpp>
 
 #include "trainer/evaluator.hpp"
 #include "trainer/genome.hpp"
@@ -16,8 +16,8 @@ namespace trainer {
 
 /// The evaluator of a run (--evaluator and its flags).
 struct EvaluatorSettings {
-  std::string kind = "process";      ///< "process" (matches as processes) or "fake" (function of the genes)
-  ProcessEvaluatorOptions process;   ///< used when kind == "process" (write_policy is filled by make_evaluator)
+  std::string kind = "process";     ///< "process" (matches as processes) or "fake" (function of the genes)
+  ProcessEvaluatorOptions process;  ///< used when kind == "process" (write_policy is filled by make_evaluator)
   /// Cycles (thinks) between one player's join and the next's, so the players' vision timers start at different
   /// cycles as when processes join a running server: 0..1000, or keepaway::kSeededJoinGaps (each match draws its
   /// gaps from its seed). 0: all join before the first cycle.

@@ -11,10 +11,10 @@ namespace trainer {
 class FakeEvaluator final : public Evaluator {
  public:
   struct Options {
-    double base_s = 3.0;    ///< duration of the worst genome, s
-    double span_s = 20.0;   ///< extra duration of the ideal genome, s
-    double target = 0.5;    ///< the ideal value of every gene
-    double noise_s = 1.0;   ///< standard deviation of per-episode noise, s
+    double base_s = 3.0;   ///< duration of the worst genome, s
+    double span_s = 20.0;  ///< extra duration of the ideal genome, s
+    double target = 0.5;   ///< the ideal value of every gene
+    double noise_s = 1.0;  ///< standard deviation of per-episode noise, s
   };
   FakeEvaluator() = default;
   explicit FakeEvaluator(Options options) : options_(options) {}

@@ -12,12 +12,12 @@ nlohmann::json to_json(const BenchmarkResult& r) {
   const auto stats = [](const DurationStats& s) {
     return nlohmann::json{{"episodes", s.episodes}, {"mean_s", s.mean_s}, {"std_s", s.std_s}, {"ci95_s", s.ci95_s}};
   };
-  return {{"server", r.server}, {"evolved", stats(r.evolved)}, {"hand", stats(r.hand)}, {"gain", r.gain},
-          {"diff_s", r.diff_s}, {"diff_ci95_s", r.diff_ci95_s}};
+  return {{"server", r.server}, {"evolved", stats(r.evolved)}, {"hand", stats(r.hand)},
+          {"gain", r.gain},     {"diff_s", r.diff_s},          {"diff_ci95_s", r.diff_ci95_s}};
 }
 
-BenchmarkResult run_final_benchmark(Evaluator& evaluator, const std::string& server, const Genome& genome,
-                                    int episodes, int matches, std::uint64_t seed) {
+BenchmarkResult run_final_benchmark(Evaluator& evaluator, const std::string& server, const Genome& genome, int episodes,
+                                    int matches, std::uint64_t seed) {
   matches = std::clamp(matches, 1, std::max(episodes, 1));
   std::vector<EvalRequest> requests;
   for (int m = 0; m < matches; ++m) {

@@ -15,18 +15,18 @@ namespace trainer {
 
 /// The evolved policy and hand-coded, each over the same matches (seeds) of one server.
 struct BenchmarkResult {
-  std::string server;         ///< "minisim" or "rcssserver"
+  std::string server;  ///< "minisim" or "rcssserver"
   DurationStats evolved;
   DurationStats hand;
-  double gain = 0.0;          ///< evolved mean / hand mean
-  double diff_s = 0.0;        ///< evolved mean - hand mean
-  double diff_ci95_s = 0.0;   ///< 95 % CI half-width of that difference (independent samples)
+  double gain = 0.0;         ///< evolved mean / hand mean
+  double diff_s = 0.0;       ///< evolved mean - hand mean
+  double diff_ci95_s = 0.0;  ///< 95 % CI half-width of that difference (independent samples)
 };
 nlohmann::json to_json(const BenchmarkResult& r);
 
 /// Plays `episodes` episodes of `genome` and of hand-coded each, spread over `matches` matches whose seeds come from
 /// `seed` (the same seeds for both, and none the run used). Throws EvaluationError.
-BenchmarkResult run_final_benchmark(Evaluator& evaluator, const std::string& server, const Genome& genome,
-                                    int episodes, int matches, std::uint64_t seed);
+BenchmarkResult run_final_benchmark(Evaluator& evaluator, const std::string& server, const Genome& genome, int episodes,
+                                    int matches, std::uint64_t seed);
 
 }  // namespace trainer

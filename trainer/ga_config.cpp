@@ -38,7 +38,8 @@ void GaConfig::validate() const {
           "0..1000000 (0: one match per evaluation)");
   require(init_genes.empty() || init_genes.size() == layout.gene_count(), "init-policy", init_genes.size(),
           "a network of the trainer's layout (genes)");
-  for (const double g : init_genes) require(g >= bounds.lo && g <= bounds.hi, "init-policy", g, "genes within the gene bounds");
+  for (const double g : init_genes)
+    require(g >= bounds.lo && g <= bounds.hi, "init-policy", g, "genes within the gene bounds");
   require(std::isfinite(bounds.lo), "gene-min", bounds.lo, "a finite number");
   require(std::isfinite(bounds.hi) && bounds.hi > bounds.lo, "gene-max", bounds.hi, "a finite number > --gene-min");
   require(layout.keepers >= 2 && layout.keepers <= 11, "keepers", layout.keepers, "2..11");
@@ -79,34 +80,60 @@ GaConfig ga_config_from_json(const nlohmann::json& j, GaConfig c) {
   if (!j.is_object()) throw std::invalid_argument("GA configuration must be a JSON object");
   try {
     for (const auto& [key, value] : j.items()) {
-      if (key == "seed") c.seed = value.get<std::uint64_t>();
-      else if (key == "population") c.population = value.get<int>();
-      else if (key == "mutation-rate") c.mutation_rate = value.get<double>();
-      else if (key == "mutation-sigma") c.mutation_sigma = value.get<double>();
+      if (key == "seed")
+        c.seed = value.get<std::uint64_t>();
+      else if (key == "population")
+        c.population = value.get<int>();
+      else if (key == "mutation-rate")
+        c.mutation_rate = value.get<double>();
+      else if (key == "mutation-sigma")
+        c.mutation_sigma = value.get<double>();
       else if (key == "mutation-distribution") {
         c.mutation_distribution = mutation_distribution_from_name(value.get<std::string>());
-      } else if (key == "crossover-rate") c.crossover_rate = value.get<double>();
-      else if (key == "nb") c.episodes_best = value.get<int>();
-      else if (key == "nd") c.episodes_generation = value.get<int>();
-      else if (key == "na") c.episodes_final = value.get<int>();
-      else if (key == "generations") c.max_generations = value.get<int>();
-      else if (key == "convergence") c.convergence_limit = value.get<int>();
-      else if (key == "best-list") c.best_list_size = value.get<int>();
-      else if (key == "elite") c.elite = value.get<int>();
-      else if (key == "init-genes") c.init_genes = value.get<std::vector<double>>();
-      else if (key == "init-sigma") c.init_sigma = value.get<double>();
-      else if (key == "common-seeds") c.common_seeds = value.get<bool>();
-      else if (key == "episodes-per-match") c.episodes_per_match = value.get<int>();
-      else if (key == "roulette-window") c.roulette_window = value.get<bool>();
-      else if (key == "tournament") c.tournament = value.get<int>();
-      else if (key == "gene-min") c.bounds.lo = value.get<double>();
-      else if (key == "gene-max") c.bounds.hi = value.get<double>();
-      else if (key == "keepers") c.layout.keepers = value.get<int>();
-      else if (key == "takers") c.layout.takers = value.get<int>();
-      else if (key == "hidden") c.layout.hidden_sizes = value.get<std::vector<int>>();
-      else if (key == "biases") c.layout.biases = value.get<bool>();
-      else if (key == "shared-network") c.layout.shared = value.get<bool>();
-      else throw std::invalid_argument("unknown GA parameter \"" + key + "\"");
+      } else if (key == "crossover-rate")
+        c.crossover_rate = value.get<double>();
+      else if (key == "nb")
+        c.episodes_best = value.get<int>();
+      else if (key == "nd")
+        c.episodes_generation = value.get<int>();
+      else if (key == "na")
+        c.episodes_final = value.get<int>();
+      else if (key == "generations")
+        c.max_generations = value.get<int>();
+      else if (key == "convergence")
+        c.convergence_limit = value.get<int>();
+      else if (key == "best-list")
+        c.best_list_size = value.get<int>();
+      else if (key == "elite")
+        c.elite = value.get<int>();
+      else if (key == "init-genes")
+        c.init_genes = value.get<std::vector<double>>();
+      else if (key == "init-sigma")
+        c.init_sigma = value.get<double>();
+      else if (key == "common-seeds")
+        c.common_seeds = value.get<bool>();
+      else if (key == "episodes-per-match")
+        c.episodes_per_match = value.get<int>();
+      else if (key == "roulette-window")
+        c.roulette_window = value.get<bool>();
+      else if (key == "tournament")
+        c.tournament = value.get<int>();
+      else if (key == "gene-min")
+        c.bounds.lo = value.get<double>();
+      else if (key == "gene-max")
+        c.bounds.hi = value.get<double>();
+      else if (key == "keepers")
+        c.layout.keepers = value.get<int>();
+      else if (key == "takers")
+        c.layout.takers = value.get<int>();
+      else if (key == "hidden")
+        c.layout.hidden_sizes = value.get<std::vector<int>>();
+      else if (key == "biases")
+        c.layout.biases = value.get<bool>();
+      else if (key == "shared-network")
+        c.layout.shared = value.get<bool>();
+      else
+        throw std::invalid_argument("unknown GA parameter \"" + key + "\"");
     }
   } catch (const nlohmann::json::exception& e) {
     throw std::invalid_argument(std::string("GA configuration: ") + e.what());

@@ -13,26 +13,26 @@ namespace trainer {
 
 /// Parameters of Eker and Akin's three-phase GA; defaults from the thesis's keepaway table.
 struct GaConfig {
-  std::uint64_t seed = 1;          ///< master seed of every GA random stream
-  int population = 50;             ///< chromosomes per generation (--population)
-  double mutation_rate = 0.1;      ///< per-gene mutation probability (--mutation-rate)
-  double mutation_sigma = 0.2;     ///< scale of the mutation step (Gaussian: its std. dev.), gene units (--mutation-sigma)
+  std::uint64_t seed = 1;       ///< master seed of every GA random stream
+  int population = 50;          ///< chromosomes per generation (--population)
+  double mutation_rate = 0.1;   ///< per-gene mutation probability (--mutation-rate)
+  double mutation_sigma = 0.2;  ///< scale of the mutation step (Gaussian: its std. dev.), gene units (--mutation-sigma)
   /// Step distribution, an extension: Gaussian (the default) or heavy-tailed Cauchy (--mutation-distribution)
   MutationDistribution mutation_distribution = MutationDistribution::kGaussian;
-  double crossover_rate = 0.5;     ///< probability a parent pair is crossed (--crossover-rate)
-  int episodes_best = 50;          ///< N_B: episodes for pre-evolution and best-list re-evaluation (--nb)
-  int episodes_generation = 10;    ///< N_D: episodes per chromosome per generation (--nd)
-  int episodes_final = 100;        ///< N_A: episodes per best-list chromosome in post-evolution (--na)
-  int max_generations = 200;       ///< evolution stops after this many generations (--generations)
-  int convergence_limit = 50;      ///< ... or when the best fitness has not improved for this many (--convergence)
-  int best_list_size = 10;         ///< k (--best-list)
+  double crossover_rate = 0.5;   ///< probability a parent pair is crossed (--crossover-rate)
+  int episodes_best = 50;        ///< N_B: episodes for pre-evolution and best-list re-evaluation (--nb)
+  int episodes_generation = 10;  ///< N_D: episodes per chromosome per generation (--nd)
+  int episodes_final = 100;      ///< N_A: episodes per best-list chromosome in post-evolution (--na)
+  int max_generations = 200;     ///< evolution stops after this many generations (--generations)
+  int convergence_limit = 50;    ///< ... or when the best fitness has not improved for this many (--convergence)
+  int best_list_size = 10;       ///< k (--best-list)
   /// Elitism, an extension (0 = the thesis): this many of the best list, best first, are carried into every new
   /// generation unchanged (and measured again with N_D like everyone) (--elite)
   int elite = 0;
   /// An extension: the initial population around a given network (empty: uniform random genes, as the thesis).
   /// Individual 0 is the network itself, the others add Gaussian noise of `init_sigma` to every gene (--init-policy)
   std::vector<double> init_genes;
-  double init_sigma = 0.1;         ///< (--init-sigma)
+  double init_sigma = 0.1;  ///< (--init-sigma)
   /// An extension: every evaluation of one batch (a generation, a re-measurement) uses the same seed, and the
   /// in-process evaluator pairs episodes, so chromosomes are compared on the same episodes (--common-seeds)
   bool common_seeds = false;
@@ -47,8 +47,8 @@ struct GaConfig {
   /// An extension: parents by tournaments of this many (0 = roulette wheel, the thesis). Roulette pressure shrinks
   /// when N_D's noise is as large as the fitness differences; a tournament's depends on ranks only (--tournament)
   int tournament = 0;
-  GeneBounds bounds{};             ///< every gene's interval (--gene-min, --gene-max)
-  GenomeLayout layout{};           ///< network shape (--keepers, --takers, --hidden, --biases)
+  GeneBounds bounds{};    ///< every gene's interval (--gene-min, --gene-max)
+  GenomeLayout layout{};  ///< network shape (--keepers, --takers, --hidden, --biases)
   bool operator==(const GaConfig&) const = default;
 
   /// Throws std::invalid_argument naming the flag, the value and the allowed range for the first bad field.

@@ -27,8 +27,13 @@ Phase phase_from_name(const std::string& name) {
 }
 
 nlohmann::json row_json(const GenerationRow& r) {
-  return {{"generation", r.generation}, {"best", r.best}, {"mean", r.mean}, {"best_list_min", r.best_list_min},
-          {"best_list_max", r.best_list_max}, {"evaluations", r.evaluations}, {"episodes", r.episodes},
+  return {{"generation", r.generation},
+          {"best", r.best},
+          {"mean", r.mean},
+          {"best_list_min", r.best_list_min},
+          {"best_list_max", r.best_list_max},
+          {"evaluations", r.evaluations},
+          {"episodes", r.episodes},
           {"wall_s", r.wall_s}};
 }
 
@@ -67,7 +72,10 @@ GaStreams make_streams(std::uint64_t seed) {
 }
 
 nlohmann::json to_json(const Individual& ind) {
-  return {{"id", ind.id}, {"born", ind.born}, {"fitness", ind.fitness}, {"episodes", ind.episodes},
+  return {{"id", ind.id},
+          {"born", ind.born},
+          {"fitness", ind.fitness},
+          {"episodes", ind.episodes},
           {"genes", ind.genome.genes}};
 }
 

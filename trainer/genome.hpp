@@ -43,9 +43,7 @@ struct GenomeLayout {
   /// Genes of one keeper's network.
   std::size_t genes_per_keeper() const;
   /// Genes of the whole chromosome.
-  std::size_t gene_count() const {
-    return genes_per_keeper() * static_cast<std::size_t>(shared ? 1 : keepers);
-  }
+  std::size_t gene_count() const { return genes_per_keeper() * static_cast<std::size_t>(shared ? 1 : keepers); }
 };
 
 /// A genome of `count` genes drawn uniformly within bounds.

@@ -7,10 +7,10 @@
 #include <sstream>
 #include <thread>
 
-#include <CLI/CLI.hpp>
 #include <spdlog/sinks/basic_file_sink.h>
 #include <spdlog/sinks/stdout_color_sinks.h>
 #include <spdlog/spdlog.h>
+#include <CLI/CLI.hpp>
 
 #include "keepaway_agent/join_gaps.hpp"
 #include "keepaway_agent/policy_file.hpp"
@@ -53,7 +53,7 @@ int main(int argc, char** argv) {
   std::string server_cmd;
   std::string player_cmd;
   std::string connect_wait;  // empty: sockets on minisim, gap with --rcssserver
-  std::string kickoff;  // empty: held on minisim, trainer with --rcssserver
+  std::string kickoff;       // empty: held on minisim, trainer with --rcssserver
   std::string log_level = "info";
   std::string work_dir;
   std::string plot_script = TRAINER_DEFAULT_PLOT_SCRIPT;
@@ -62,20 +62,23 @@ int main(int argc, char** argv) {
   int stop_after = -1;
   int jobs = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
 
-  CLI::App app{"trainer: evolves keepaway keeper policies (neural networks) with Eker and Akin's three-phase genetic "
-               "algorithm, fitness = mean episode duration in seconds from matches on minisim or rcssserver."};
+  CLI::App app{
+      "trainer: evolves keepaway keeper policies (neural networks) with Eker and Akin's three-phase genetic "
+      "algorithm, fitness = mean episode duration in seconds from matches on minisim or rcssserver."};
   app.set_config("--config", "", "read options from a TOML/INI file (keys = long option names)");
   app.allow_config_extras(false);  // a misspelt key in the file is an error, not ignored
   auto* out_opt = app.add_option("--out", out_dir, "run directory of a new run (checkpoint, generations.csv, policy)");
-  auto* resume_opt = app.add_option("--resume", resume_dir, "continue the run in this directory (only --jobs, "
-                                                            "--log-level and --stop-after-generation apply)");
+  auto* resume_opt = app.add_option("--resume", resume_dir,
+                                    "continue the run in this directory (only --jobs, "
+                                    "--log-level and --stop-after-generation apply)");
   out_opt->excludes(resume_opt);
   app.add_option("--seed", ga.seed, "master seed of every random stream")->capture_default_str();
   app.add_option("--jobs", jobs, "matches in parallel (default: number of cores)")->capture_default_str();
   app.add_option("--population", ga.population, "chromosomes per generation")->capture_default_str();
   app.add_option("--mutation-rate", ga.mutation_rate, "per-gene mutation probability")->capture_default_str();
-  app.add_option("--mutation-sigma", ga.mutation_sigma, "scale of the mutation step, gene units (Gaussian: its std. "
-                                                       "dev.; Cauchy: its half-width)")
+  app.add_option("--mutation-sigma", ga.mutation_sigma,
+                 "scale of the mutation step, gene units (Gaussian: its std. "
+                 "dev.; Cauchy: its half-width)")
       ->capture_default_str();
   std::string mutation_distribution = "gaussian";
   app.add_option("--mutation-distribution", mutation_distribution,
@@ -89,22 +92,28 @@ int main(int argc, char** argv) {
   app.add_option("--na", ga.episodes_final, "N_A: episodes per best-list chromosome in post-evolution")
       ->capture_default_str();
   app.add_option("--generations", ga.max_generations, "maximum number of generations")->capture_default_str();
-  app.add_option("--convergence", ga.convergence_limit, "stop when the best fitness has not improved for this many "
-                                                        "generations")->capture_default_str();
+  app.add_option("--convergence", ga.convergence_limit,
+                 "stop when the best fitness has not improved for this many "
+                 "generations")
+      ->capture_default_str();
   app.add_option("--best-list", ga.best_list_size, "k, size of the best list")->capture_default_str();
-  app.add_option("--init-policy", init_policy, "an extension: start the population around this policy file's network "
-                                              "(same layout and input scaling as the trainer's; default: random genes)");
+  app.add_option("--init-policy", init_policy,
+                 "an extension: start the population around this policy file's network "
+                 "(same layout and input scaling as the trainer's; default: random genes)");
   app.add_option("--init-sigma", ga.init_sigma, "std. dev. of the noise added to --init-policy's genes")
       ->capture_default_str();
   app.add_option("--episodes-per-match", ga.episodes_per_match,
                  "an extension: play an evaluation as matches of at most this many episodes, each with its own seed "
                  "and so its own join gaps (0: one match per evaluation, the default)")
       ->capture_default_str();
-  app.add_flag("--common-seeds", ga.common_seeds, "an extension: one evaluation seed per batch and, in-process, "
-                                                 "paired episodes (each reseeded from the seed), so chromosomes "
-                                                 "are compared on the same episodes");
-  app.add_option("--elite", ga.elite, "elitism (an extension; 0 = the thesis): the best N of the best list go into "
-                                      "every new generation unchanged")->capture_default_str();
+  app.add_flag("--common-seeds", ga.common_seeds,
+               "an extension: one evaluation seed per batch and, in-process, "
+               "paired episodes (each reseeded from the seed), so chromosomes "
+               "are compared on the same episodes");
+  app.add_option("--elite", ga.elite,
+                 "elitism (an extension; 0 = the thesis): the best N of the best list go into "
+                 "every new generation unchanged")
+      ->capture_default_str();
   app.add_flag("--roulette-window,!--no-roulette-window", ga.roulette_window,
                "roulette weights = fitness minus the generation's minimum (default); --no-roulette-window: raw "
                "fitness as in the thesis");
@@ -118,10 +127,13 @@ int main(int argc, char** argv) {
   app.add_option("--takers", ga.layout.takers, "takers (t)")->capture_default_str();
   app.add_option("--hidden", ga.layout.hidden_sizes, "hidden layer widths (none: a linear network)");
   app.add_flag("--biases", ga.layout.biases, "evolve biases too (default: weights only, 117 genes for 3v2)");
-  app.add_flag("--shared-network", ga.layout.shared, "an extension: one network that every keeper uses (39 genes for "
-                                                    "3v2, 42 with --biases; default: one per keeper, as the thesis)");
-  app.add_option("--evaluator", ev.kind, "inprocess (matches in this process, deterministic), process (matches as processes) or fake (a function of "
-                 "the genes, for tests)")
+  app.add_flag("--shared-network", ga.layout.shared,
+               "an extension: one network that every keeper uses (39 genes for "
+               "3v2, 42 with --biases; default: one per keeper, as the thesis)");
+  app.add_option(
+         "--evaluator", ev.kind,
+         "inprocess (matches in this process, deterministic), process (matches as processes) or fake (a function of "
+         "the genes, for tests)")
       ->capture_default_str();
   std::string join_cycles = "seeded";
   app.add_option("--join-cycles", join_cycles,
@@ -132,10 +144,12 @@ int main(int argc, char** argv) {
       ->capture_default_str();
   app.add_option("--server-cmd", server_cmd, "server program and leading arguments (default: minisim beside trainer)");
   app.add_option("--player-cmd", player_cmd, "player program and leading arguments (default: keepaway_player)");
-  app.add_option("--server-arg", ev.process.server_args, "extra server token, e.g. server::min_dash_power=-100 "
-                                                         "(repeatable; overrides the classic set-up)");
-  app.add_flag("--rcssserver", rcssserver, "the server is a real rcssserver: do not pass minisim's --max-episodes/"
-                                           "--seed/--synch-timeout-ms; --kickoff defaults to trainer");
+  app.add_option("--server-arg", ev.process.server_args,
+                 "extra server token, e.g. server::min_dash_power=-100 "
+                 "(repeatable; overrides the classic set-up)");
+  app.add_flag("--rcssserver", rcssserver,
+               "the server is a real rcssserver: do not pass minisim's --max-episodes/"
+               "--seed/--synch-timeout-ms; --kickoff defaults to trainer");
   app.add_option("--match-timeout", ev.process.match_timeout_s, "seconds per match attempt (0: 60 + 10 per episode)")
       ->capture_default_str();
   app.add_option("--work-dir", work_dir, "directory of match logs (default: RUN/matches)");
@@ -182,7 +196,8 @@ int main(int argc, char** argv) {
   auto log = std::make_shared<spdlog::logger>("trainer", console);
   log->set_level(spdlog::level::from_str(log_level));
   try {
-    if (out_dir.empty() == resume_dir.empty()) throw CLI::ValidationError("give exactly one of --out DIR, --resume DIR");
+    if (out_dir.empty() == resume_dir.empty())
+      throw CLI::ValidationError("give exactly one of --out DIR, --resume DIR");
     if (connect_wait.empty()) connect_wait = rcssserver ? "gap" : "sockets";
     if (connect_wait != "sockets" && connect_wait != "gap") {
       throw CLI::ValidationError("--connect-wait " + connect_wait + " is not known (allowed: sockets, gap)");
@@ -190,8 +205,9 @@ int main(int argc, char** argv) {
     if (kickoff.empty()) kickoff = rcssserver ? "trainer" : "held";
     const trainer::Kickoff kickoff_mode = trainer::kickoff_from_name(kickoff);
     if (kickoff_mode == trainer::Kickoff::kHeld && rcssserver) {
-      throw CLI::ValidationError("--kickoff held needs minisim: rcssserver waits at most 1.25 s for a trainer's "
-                                 "(done), so it cannot hold the clock (use --kickoff trainer or server)");
+      throw CLI::ValidationError(
+          "--kickoff held needs minisim: rcssserver waits at most 1.25 s for a trainer's "
+          "(done), so it cannot hold the clock (use --kickoff trainer or server)");
     }
     try {
       ga.mutation_distribution = trainer::mutation_distribution_from_name(mutation_distribution);
@@ -203,7 +219,8 @@ int main(int argc, char** argv) {
     } catch (const std::invalid_argument& e) {
       throw CLI::ValidationError(e.what());
     }
-    if (jobs < 1 || jobs > 256) throw CLI::ValidationError("--jobs " + std::to_string(jobs) + " is out of range (1..256)");
+    if (jobs < 1 || jobs > 256)
+      throw CLI::ValidationError("--jobs " + std::to_string(jobs) + " is out of range (1..256)");
     if (stop_after < -1) throw CLI::ValidationError("--stop-after-generation must be >= 0");
     if (ev.kind != "inprocess" && ev.kind != "process" && ev.kind != "fake") {
       throw CLI::ValidationError("--evaluator " + ev.kind + " is not known (allowed: inprocess, process, fake)");
@@ -230,7 +247,8 @@ int main(int argc, char** argv) {
           throw CLI::ValidationError(std::string("--init-policy: ") + e.what());
         }
         if (start.input_scaling != trainer::trainer_input_scaling(ga.layout)) {
-          throw CLI::ValidationError("--init-policy " + init_policy + ": its input_scaling is not the trainer's "
+          throw CLI::ValidationError("--init-policy " + init_policy +
+                                     ": its input_scaling is not the trainer's "
                                      "(distances x 0.1, angles x 1/90)");
         }
         try {
@@ -243,10 +261,10 @@ int main(int argc, char** argv) {
       ga.validate();
       spec.dir = out_dir;
       spec.ga = ga;
-      ev.process.server_cmd = server_cmd.empty() ? std::vector<std::string>{sibling_program("minisim")}
-                                                 : split_words(server_cmd);
-      ev.process.player_cmd = player_cmd.empty() ? std::vector<std::string>{sibling_program("keepaway_player")}
-                                                 : split_words(player_cmd);
+      ev.process.server_cmd =
+          server_cmd.empty() ? std::vector<std::string>{sibling_program("minisim")} : split_words(server_cmd);
+      ev.process.player_cmd =
+          player_cmd.empty() ? std::vector<std::string>{sibling_program("keepaway_player")} : split_words(player_cmd);
       if (ev.process.server_cmd.empty()) throw CLI::ValidationError("--server-cmd must not be empty");
       if (ev.process.player_cmd.empty()) throw CLI::ValidationError("--player-cmd must not be empty");
       ev.process.minisim_flags = !rcssserver;
@@ -266,7 +284,7 @@ int main(int argc, char** argv) {
     {
       const bool paired = spec.ga.common_seeds;
       spec.evaluator_factory = [paired](const trainer::EvaluatorSettings& s, const trainer::GenomeLayout& layout,
-                                  std::shared_ptr<spdlog::logger> logger) -> std::unique_ptr<trainer::Evaluator> {
+                                        std::shared_ptr<spdlog::logger> logger) -> std::unique_ptr<trainer::Evaluator> {
         if (s.kind != "inprocess") return trainer::make_evaluator(s, layout, std::move(logger));
         trainer::inprocess::InProcessEvaluatorOptions o;
         o.layout = layout;
@@ -286,8 +304,10 @@ int main(int argc, char** argv) {
     log->flush_on(spdlog::level::info);
     trainer::TrainingRun run(spec, log);
     if (!resuming) state = run.start_state();
-    log->info("trainer {} seed {} (GA streams ga.init, ga.selection, ga.crossover, ga.mutation, ga.evaluation), "
-              "jobs {}", resuming ? "resuming" : "starting", spec.ga.seed, jobs);
+    log->info(
+        "trainer {} seed {} (GA streams ga.init, ga.selection, ga.crossover, ga.mutation, ga.evaluation), "
+        "jobs {}",
+        resuming ? "resuming" : "starting", spec.ga.seed, jobs);
     run.run(state);
     return 0;
   } catch (const CLI::ValidationError& e) {

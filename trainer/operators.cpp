@@ -1,4 +1,5 @@
-// Roulette-wheel or tournament selection, one-point crossover and Gaussian or Cauchy mutation; every draw from the caller's stream.
+// Roulette-wheel or tournament selection, one-point crossover and Gaussian or Cauchy mutation; every draw from the
+// caller's stream.
 #include "trainer/operators.hpp"
 
 #include <algorithm>
@@ -41,8 +42,8 @@ std::size_t tournament_select(std::span<const double> fitness, int size, std::mt
   return best;
 }
 
-std::size_t one_point_crossover(const Genome& a, const Genome& b, double rate, std::mt19937_64& rng,
-                                Genome& child_a, Genome& child_b) {
+std::size_t one_point_crossover(const Genome& a, const Genome& b, double rate, std::mt19937_64& rng, Genome& child_a,
+                                Genome& child_b) {
   if (a.genes.size() != b.genes.size()) throw std::invalid_argument("one_point_crossover: parents differ in length");
   child_a = a;
   child_b = b;
@@ -75,8 +76,7 @@ std::size_t mutate_with(Genome& genome, double rate, Step step, const GeneBounds
 
 }  // namespace
 
-std::size_t mutate_gaussian(Genome& genome, double rate, double sigma, const GeneBounds& bounds,
-                            std::mt19937_64& rng) {
+std::size_t mutate_gaussian(Genome& genome, double rate, double sigma, const GeneBounds& bounds, std::mt19937_64& rng) {
   return mutate_with(genome, rate, std::normal_distribution<double>(0.0, sigma), bounds, rng);
 }
 

@@ -1,4 +1,5 @@
-// Genetic operators: roulette-wheel or tournament selection, one-point crossover, Gaussian or Cauchy mutation with bound clamping.
+// Genetic operators: roulette-wheel or tournament selection, one-point crossover, Gaussian or Cauchy mutation with
+// bound clamping.
 #pragma once
 
 #include <cstddef>
@@ -20,13 +21,12 @@ std::size_t tournament_select(std::span<const double> fitness, int size, std::mt
 
 /// One-point crossover: with probability `rate` the children swap tails after a cut point drawn uniformly in
 /// [1, n-1] (returned, 0 = no crossover, children are copies). Parents must have equal length.
-std::size_t one_point_crossover(const Genome& a, const Genome& b, double rate, std::mt19937_64& rng,
-                                Genome& child_a, Genome& child_b);
+std::size_t one_point_crossover(const Genome& a, const Genome& b, double rate, std::mt19937_64& rng, Genome& child_a,
+                                Genome& child_b);
 
 /// Mutation: each gene independently with probability `rate` gets N(0, sigma) added and is clamped to bounds.
 /// Returns the number of genes mutated.
-std::size_t mutate_gaussian(Genome& genome, double rate, double sigma, const GeneBounds& bounds,
-                            std::mt19937_64& rng);
+std::size_t mutate_gaussian(Genome& genome, double rate, double sigma, const GeneBounds& bounds, std::mt19937_64& rng);
 
 /// Step distribution of the mutation.
 enum class MutationDistribution {

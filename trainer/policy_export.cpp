@@ -77,7 +77,8 @@ Genome policy_to_genome(const GenomeLayout& layout, const keepaway::PolicyFile& 
     } else if (k == 1) {
       genome.genes = genes;
     } else if (genes != genome.genes) {
-      throw std::invalid_argument("keeper " + std::to_string(k) + "'s network differs from keeper 1's, so the policy "
+      throw std::invalid_argument("keeper " + std::to_string(k) +
+                                  "'s network differs from keeper 1's, so the policy "
                                   "is not one shared network");
     }
   }

@@ -10,11 +10,11 @@ namespace trainer {
 
 /// A genome with the fitness measured for it.
 struct Individual {
-  std::uint64_t id = 0;   ///< unique within a run, in creation order
-  int born = 0;           ///< generation it was created in (0 = pre-evolution)
+  std::uint64_t id = 0;  ///< unique within a run, in creation order
+  int born = 0;          ///< generation it was created in (0 = pre-evolution)
   Genome genome;
-  double fitness = 0.0;   ///< mean episode duration, s
-  int episodes = 0;       ///< episodes that fitness is the mean of (0 = not evaluated)
+  double fitness = 0.0;  ///< mean episode duration, s
+  int episodes = 0;      ///< episodes that fitness is the mean of (0 = not evaluated)
   bool operator==(const Individual&) const = default;
 };
 

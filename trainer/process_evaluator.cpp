@@ -89,12 +89,9 @@ std::vector<KwyEpisode> read_episodes(const fs::path& dir) {
 
 std::string kickoff_name(Kickoff kickoff) {
   switch (kickoff) {
-    case Kickoff::kHeld:
-      return "held";
-    case Kickoff::kTrainer:
-      return "trainer";
-    case Kickoff::kServer:
-      return "server";
+    case Kickoff::kHeld: return "held";
+    case Kickoff::kTrainer: return "trainer";
+    case Kickoff::kServer: return "server";
   }
   return "held";
 }
@@ -121,8 +118,9 @@ ProcessEvaluator::ProcessEvaluator(ProcessEvaluatorOptions options, std::shared_
   if (!options_.write_policy) throw std::invalid_argument("ProcessEvaluator: write_policy required");
   if (options_.work_dir.empty()) throw std::invalid_argument("ProcessEvaluator: work directory required");
   if (options_.kickoff == Kickoff::kHeld && !options_.minisim_flags) {
-    throw std::invalid_argument("--kickoff held needs minisim: rcssserver waits at most 1.25 s for a trainer's (done), "
-                                "so it cannot hold the clock (use --kickoff trainer or server)");
+    throw std::invalid_argument(
+        "--kickoff held needs minisim: rcssserver waits at most 1.25 s for a trainer's (done), "
+        "so it cannot hold the clock (use --kickoff trainer or server)");
   }
   // Programs given as paths are made absolute: every child runs in its own match directory.
   for (auto* cmd : {&options_.server_cmd, &options_.player_cmd}) {
@@ -169,10 +167,21 @@ std::vector<std::string> ProcessEvaluator::player_command(const EvalRequest& req
   const bool keeper = index < options_.keepers;
   std::vector<std::string> argv = options_.player_cmd;
   const std::vector<std::string> args = {
-      "--role", keeper ? "keeper" : "taker", "--keepers", std::to_string(options_.keepers), "--takers",
-      std::to_string(options_.takers), "--host", "127.0.0.1", "--port", std::to_string(player_port), "--team",
-      keeper ? options_.keeper_team : options_.taker_team, "--policy",
-      keeper ? (request.keeper_policy.empty() ? "nn:" + policy.string() : request.keeper_policy) : options_.taker_policy,
+      "--role",
+      keeper ? "keeper" : "taker",
+      "--keepers",
+      std::to_string(options_.keepers),
+      "--takers",
+      std::to_string(options_.takers),
+      "--host",
+      "127.0.0.1",
+      "--port",
+      std::to_string(player_port),
+      "--team",
+      keeper ? options_.keeper_team : options_.taker_team,
+      "--policy",
+      keeper ? (request.keeper_policy.empty() ? "nn:" + policy.string() : request.keeper_policy)
+             : options_.taker_policy,
       "--seed",
       std::to_string(match_stream_seed(request.seed, player_stream_name(options_.keepers, index)))};
   argv.insert(argv.end(), args.begin(), args.end());
@@ -183,8 +192,9 @@ std::vector<std::string> ProcessEvaluator::player_command(const EvalRequest& req
     // The last player signals its first think too: then everybody is in and the trainer may kick off.
     const bool last = index + 1 == options_.keepers + options_.takers;
     if (index > 0) argv.insert(argv.end(), {"--join-after", (dir / ("join." + std::to_string(index))).string()});
-    argv.insert(argv.end(), {"--signal-join", (dir / ("join." + std::to_string(index + 1))).string() + ":" +
-                                                  std::to_string(last ? 1 : std::max(gaps[static_cast<std::size_t>(index)], 1))});
+    argv.insert(argv.end(),
+                {"--signal-join", (dir / ("join." + std::to_string(index + 1))).string() + ":" +
+                                      std::to_string(last ? 1 : std::max(gaps[static_cast<std::size_t>(index)], 1))});
   }
   if (options_.kickoff == Kickoff::kHeld) {
     // A joined player hears nothing until everybody has: it must not take the silence for a vanished server.
@@ -213,8 +223,8 @@ ProcessEvaluator::Attempt ProcessEvaluator::run_attempt_(const EvalRequest& requ
   const auto server_argv = server_command(request, ports, dir);
   std::ofstream(dir / "commands.txt") << join(server_argv) << "\n";
   const double timeout_s = attempt_timeout_s(request);
-  const auto deadline = Clock::now() + std::chrono::duration_cast<Clock::duration>(
-                                           std::chrono::duration<double>(timeout_s));
+  const auto deadline =
+      Clock::now() + std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(timeout_s));
 
   ChildProcess server(server_argv, dir, dir / "server.log");
   struct Player {
@@ -234,8 +244,8 @@ ProcessEvaluator::Attempt ProcessEvaluator::run_attempt_(const EvalRequest& requ
   };
 
   const auto wait_until = [&](const std::function<bool()>& ready, double limit_s) {
-    const auto until = Clock::now() + std::chrono::duration_cast<Clock::duration>(
-                                          std::chrono::duration<double>(limit_s));
+    const auto until =
+        Clock::now() + std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(limit_s));
     while (!ready()) {
       if (Clock::now() >= until || server.poll()) return false;
       std::this_thread::sleep_for(kPoll);
@@ -268,8 +278,8 @@ ProcessEvaluator::Attempt ProcessEvaluator::run_attempt_(const EvalRequest& requ
     }
   } else {
     // Players started before the server listens would find nobody (whichever way connections are then awaited).
-    const bool bound = wait_until([&] { return udp_port_in_use(ports[0]) || server.poll().has_value(); },
-                                  options_.connect_timeout_s);
+    const bool bound =
+        wait_until([&] { return udp_port_in_use(ports[0]) || server.poll().has_value(); }, options_.connect_timeout_s);
     const auto ended = server.poll();
     if (ended && count_connections) return fail("the server exited at start-up (" + ended->describe() + ")");
     if (!bound) {
@@ -290,7 +300,8 @@ ProcessEvaluator::Attempt ProcessEvaluator::run_attempt_(const EvalRequest& requ
     std::string name = player_stream_name(options_.keepers, i);
     const std::vector<std::string> argv = player_command(request, i, ports[0], policy);
     if (i == 0) std::ofstream(dir / "commands.txt", std::ios::app) << join(argv) << "\n";
-    if (options_.launch_gap_ms > 0 && i > 0) std::this_thread::sleep_for(std::chrono::milliseconds(options_.launch_gap_ms));
+    if (options_.launch_gap_ms > 0 && i > 0)
+      std::this_thread::sleep_for(std::chrono::milliseconds(options_.launch_gap_ms));
     try {
       players.push_back({name, std::make_unique<ChildProcess>(argv, dir, dir / (name + ".log"))});
     } catch (const std::exception& e) {
@@ -299,9 +310,9 @@ ProcessEvaluator::Attempt ProcessEvaluator::run_attempt_(const EvalRequest& requ
     // Held: every player in turn (its number comes with its seed). Otherwise keepers in turn; takers' order is free.
     if (count_connections && (held || keeper || i == total - 1)) {
       ChildProcess& proc = *players.back().proc;
-      const bool connected = wait_until(
-          [&] { return count_sockets(server.pid()) >= baseline + i + 1 || proc.poll().has_value(); },
-          options_.connect_timeout_s);
+      const bool connected =
+          wait_until([&] { return count_sockets(server.pid()) >= baseline + i + 1 || proc.poll().has_value(); },
+                     options_.connect_timeout_s);
       if (!connected && !server.poll()) {
         if (held) {
           char secs[32];
@@ -340,7 +351,8 @@ ProcessEvaluator::Attempt ProcessEvaluator::run_attempt_(const EvalRequest& requ
       if (!wait_until([&] { return fs::exists(all_in); }, options_.connect_timeout_s * total)) {
         if (auto e = server.poll()) return fail("the server ended (" + e->describe() + ") while the players joined");
         return fail("the players' join chain did not complete within " +
-                    std::to_string(static_cast<int>(options_.connect_timeout_s * total)) + " s (see the players' logs)");
+                    std::to_string(static_cast<int>(options_.connect_timeout_s * total)) +
+                    " s (see the players' logs)");
       }
     }
     std::string error;
@@ -370,8 +382,8 @@ ProcessEvaluator::Attempt ProcessEvaluator::run_attempt_(const EvalRequest& requ
     if (Clock::now() >= deadline) {
       char secs[32];
       std::snprintf(secs, sizeof secs, "%.1f", timeout_s);
-      return fail(std::string("timed out after ") + secs + " s with " + std::to_string(episodes.size()) +
-                  " of " + std::to_string(n) + " episodes");
+      return fail(std::string("timed out after ") + secs + " s with " + std::to_string(episodes.size()) + " of " +
+                  std::to_string(n) + " episodes");
     }
     std::this_thread::sleep_for(kPoll);
   }
@@ -398,7 +410,8 @@ EvalResult ProcessEvaluator::run_match_(const EvalRequest& request) const {
     }
     dirs.push_back(dir.string());
     failures += (failures.empty() ? "" : "; ") + ("attempt " + std::to_string(attempt) + ": " + a.failure);
-    if (attempt == 1) log_->warn("match {} failed ({}), logs in {}; retrying once", request.label, a.failure, dir.string());
+    if (attempt == 1)
+      log_->warn("match {} failed ({}), logs in {}; retrying once", request.label, a.failure, dir.string());
   }
   throw EvaluationError("match " + request.label + " failed twice (" + failures + "); logs in " + dirs[0] + " and " +
                         dirs[1]);

@@ -53,13 +53,13 @@ struct ProcessEvaluatorOptions {
   std::string taker_team = "takers";
   std::string taker_policy = "hand";
   ConnectWait connect_wait = ConnectWait::kSockets;
-  Kickoff kickoff = Kickoff::kHeld;      ///< kHeld needs minisim_flags (minisim)
-  int launch_gap_ms = 20;                ///< pause between launches, ms
+  Kickoff kickoff = Kickoff::kHeld;  ///< kHeld needs minisim_flags (minisim)
+  int launch_gap_ms = 20;            ///< pause between launches, ms
   /// Thinks between one player's join and the next's (EvaluatorSettings::join_cycles): held, the trainer releases
   /// that many cycles after each join; otherwise the players join in a chain (keepaway_player --join-after,
   /// --signal-join). 0: every player as soon as the previous one is in.
   int join_cycles = 0;
-  double connect_timeout_s = 5.0;        ///< longest wait for one connection (then go on), s
+  double connect_timeout_s = 5.0;  ///< longest wait for one connection (then go on), s
   /// Writes the keepers' policy file for a genome (required).
   std::function<void(const Genome&, const std::filesystem::path&)> write_policy;
 };

@@ -38,8 +38,12 @@ std::string generations_csv(const std::vector<GenerationRow>& history) {
 
 nlohmann::json make_checkpoint(const nlohmann::json& ga_config, const nlohmann::json& evaluator,
                                const std::string& command, const GaState& state) {
-  return {{"format", "keepaway-trainer-checkpoint"}, {"format_version", 1}, {"ga", ga_config},
-          {"evaluator", evaluator}, {"command", command}, {"state", to_json(state)}};
+  return {{"format", "keepaway-trainer-checkpoint"},
+          {"format_version", 1},
+          {"ga", ga_config},
+          {"evaluator", evaluator},
+          {"command", command},
+          {"state", to_json(state)}};
 }
 
 nlohmann::json read_checkpoint(const std::filesystem::path& dir) {

@@ -15,8 +15,8 @@ namespace trainer {
 struct RunFiles {
   static constexpr const char* kCheckpoint = "checkpoint.json";
   static constexpr const char* kGenerations = "generations.csv";
-  static constexpr const char* kBestPolicy = "best_policy.json";      ///< post-evolution winner
-  static constexpr const char* kBestSoFar = "best_so_far.json";       ///< best-list leader after each generation
+  static constexpr const char* kBestPolicy = "best_policy.json";  ///< post-evolution winner
+  static constexpr const char* kBestSoFar = "best_so_far.json";   ///< best-list leader after each generation
   static constexpr const char* kResult = "result.json";
   static constexpr const char* kLearningCurve = "learning_curve.png";
   static constexpr const char* kLog = "trainer.log";

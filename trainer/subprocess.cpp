@@ -1,5 +1,5 @@
-// Child processes with fork/exec (own process group, killed with the trainer, output to a file), exit polling without reaping (so the
-// group id stays reserved), group kill and reaping; free UDP port picking.
+// Child processes with fork/exec (own process group, killed with the trainer, output to a file), exit polling without
+// reaping (so the group id stays reserved), group kill and reaping; free UDP port picking.
 #include "trainer/subprocess.hpp"
 
 #include <arpa/inet.h>

@@ -84,7 +84,8 @@ Population ThreePhaseGa::breed(const Population& parents, GaState& state, int ge
   // Elitism (0 in the thesis): the best of the best list go on unchanged.
   std::vector<const Individual*> elite;
   for (const Individual& b : state.best_list) elite.push_back(&b);
-  std::stable_sort(elite.begin(), elite.end(), [](const Individual* x, const Individual* y) { return x->fitness > y->fitness; });
+  std::stable_sort(elite.begin(), elite.end(),
+                   [](const Individual* x, const Individual* y) { return x->fitness > y->fitness; });
   elite.resize(std::min(elite.size(), static_cast<std::size_t>(config_.elite)));
   for (const Individual* e : elite) children.push_back(*e);
   while (children.size() < size) {
@@ -98,8 +99,8 @@ Population ThreePhaseGa::breed(const Population& parents, GaState& state, int ge
     Individual cb;
     one_point_crossover(a.genome, b.genome, config_.crossover_rate, state.streams.crossover, ca.genome, cb.genome);
     for (Individual* c : {&ca, &cb}) {
-      mutate(c->genome, config_.mutation_distribution, config_.mutation_rate, config_.mutation_sigma,
-             config_.bounds, state.streams.mutation);
+      mutate(c->genome, config_.mutation_distribution, config_.mutation_rate, config_.mutation_sigma, config_.bounds,
+             state.streams.mutation);
       c->born = generation;
     }
     ca.id = state.next_id++;

@@ -43,8 +43,7 @@ class ThreePhaseGa {
   void generation_(GaState& state);
   void post_evolution_(GaState& state);
   /// Evaluates `inds` with `episodes` each, sets their fitness, counts into state and row.
-  void evaluate_(std::vector<Individual*> inds, int episodes, const char* tag, GaState& state,
-                 GenerationRow& row);
+  void evaluate_(std::vector<Individual*> inds, int episodes, const char* tag, GaState& state, GenerationRow& row);
 
   GaConfig config_;
   Evaluator& evaluator_;

@@ -84,8 +84,8 @@ GaState TrainingRun::start_state() const {
 }
 
 void TrainingRun::after_step_(GaState& state, double step_wall_s) {
-  const bool generation_step = !state.history.empty() && state.history.back().wall_s == 0.0 &&
-                               state.phase != Phase::kDone;
+  const bool generation_step =
+      !state.history.empty() && state.history.back().wall_s == 0.0 && state.phase != Phase::kDone;
   if (generation_step) {
     GenerationRow& row = state.history.back();
     row.wall_s = step_wall_s;
@@ -108,10 +108,11 @@ void TrainingRun::after_step_(GaState& state, double step_wall_s) {
     const double per_gen = evolution_steps_ > 0 ? evolution_wall_s_ / evolution_steps_
                                                 : episode_wall_s_ * spec_.ga.population * spec_.ga.episodes_generation;
     const double post = episode_wall_s_ * static_cast<double>(state.best_list.size()) * spec_.ga.episodes_final;
-    log_->info("generation {}/{}: best {:.2f} s, mean {:.2f} s, best list {:.2f}..{:.2f} s, {} episodes ({} in all), "
-               "{:.1f} s, ETA {} (at most)",
-               row.generation, spec_.ga.max_generations, row.best, row.mean, row.best_list_min, row.best_list_max,
-               row.episodes, state.total_episodes, row.wall_s, format_duration(remaining * per_gen + post));
+    log_->info(
+        "generation {}/{}: best {:.2f} s, mean {:.2f} s, best list {:.2f}..{:.2f} s, {} episodes ({} in all), "
+        "{:.1f} s, ETA {} (at most)",
+        row.generation, spec_.ga.max_generations, row.best, row.mean, row.best_list_min, row.best_list_max,
+        row.episodes, state.total_episodes, row.wall_s, format_duration(remaining * per_gen + post));
   }
 }
 
@@ -123,11 +124,16 @@ void TrainingRun::finish_(const GaState& state) {
   for (const Individual& ind : state.final_scores) {
     finals.push_back({{"id", ind.id}, {"born", ind.born}, {"fitness", ind.fitness}, {"episodes", ind.episodes}});
   }
-  const nlohmann::json result = {{"seed", spec_.ga.seed},        {"generations", state.generation},
-                                 {"stop_reason", state.stop_reason}, {"best_id", best.id},
-                                 {"best_fitness", best.fitness},   {"best_episodes", best.episodes},
-                                 {"evaluations", state.total_evaluations}, {"episodes", state.total_episodes},
-                                 {"final_scores", finals},         {"command", spec_.command},
+  const nlohmann::json result = {{"seed", spec_.ga.seed},
+                                 {"generations", state.generation},
+                                 {"stop_reason", state.stop_reason},
+                                 {"best_id", best.id},
+                                 {"best_fitness", best.fitness},
+                                 {"best_episodes", best.episodes},
+                                 {"evaluations", state.total_evaluations},
+                                 {"episodes", state.total_episodes},
+                                 {"final_scores", finals},
+                                 {"command", spec_.command},
                                  {"benchmark", final_benchmark_(best)}};
   write_file_atomic(spec_.dir / RunFiles::kResult, result.dump(1) + "\n");
   log_->info("done after {} generations ({}): best {:.2f} s over {} episodes (id {}), {} episodes in all; policy {}",
@@ -140,7 +146,8 @@ void TrainingRun::finish_(const GaState& state) {
                         spec_.dir, spec_.dir / "plot.log");
       while (!plot.poll()) std::this_thread::sleep_for(std::chrono::milliseconds(20));
       const ExitInfo e = plot.stop();
-      if (!e.success()) log_->warn("plot_learning_curve failed ({}); see {}", e.describe(), (spec_.dir / "plot.log").string());
+      if (!e.success())
+        log_->warn("plot_learning_curve failed ({}); see {}", e.describe(), (spec_.dir / "plot.log").string());
     } catch (const std::exception& e) {
       log_->warn("no learning curve: {}", e.what());
     }
@@ -179,10 +186,11 @@ nlohmann::json TrainingRun::final_benchmark_(const Individual& best) const {
       const auto evaluator = build_evaluator_(settings);
       const BenchmarkResult b =
           run_final_benchmark(*evaluator, server, best.genome, ev.final_episodes, ev.final_matches, seed);
-      log_->info("final benchmark on {}: evolved {:.2f} s (+/-{:.2f}), hand-coded {:.2f} s (+/-{:.2f}), gain {:.3f}, "
-                 "difference {:+.2f} s (+/-{:.2f}), {:.0f} s",
-                 server, b.evolved.mean_s, b.evolved.ci95_s, b.hand.mean_s, b.hand.ci95_s, b.gain, b.diff_s,
-                 b.diff_ci95_s, std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
+      log_->info(
+          "final benchmark on {}: evolved {:.2f} s (+/-{:.2f}), hand-coded {:.2f} s (+/-{:.2f}), gain {:.3f}, "
+          "difference {:+.2f} s (+/-{:.2f}), {:.0f} s",
+          server, b.evolved.mean_s, b.evolved.ci95_s, b.hand.mean_s, b.hand.ci95_s, b.gain, b.diff_s, b.diff_ci95_s,
+          std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
       out.push_back(to_json(b));
     } catch (const std::exception& e) {
       // The run's result stands; a benchmark that could not be played is reported, not faked.

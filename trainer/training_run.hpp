@@ -7,8 +7,8 @@
 #include <memory>
 #include <string>
 
-#include <nlohmann/json.hpp>
 #include <spdlog/logger.h>
+#include <nlohmann/json.hpp>
 
 #include "trainer/evaluator_factory.hpp"
 #include "trainer/ga_config.hpp"
@@ -18,14 +18,15 @@ namespace trainer {
 
 /// Everything a run needs besides its state.
 struct RunSpec {
-  std::filesystem::path dir;          ///< run directory (--out / --resume)
+  std::filesystem::path dir;  ///< run directory (--out / --resume)
   GaConfig ga;
   EvaluatorSettings evaluator;
   std::string command;                ///< the command line, for provenance
   std::filesystem::path plot_script;  ///< scripts/plot_learning_curve (empty: no plot)
   int stop_after_generation = -1;     ///< exit after checkpointing this generation (-1: run to the end)
   /// Builds the evaluator instead of make_evaluator when set (the trainer executable sets it for "inprocess").
-  std::function<std::unique_ptr<Evaluator>(const EvaluatorSettings&, const GenomeLayout&, std::shared_ptr<spdlog::logger>)>
+  std::function<std::unique_ptr<Evaluator>(const EvaluatorSettings&, const GenomeLayout&,
+                                           std::shared_ptr<spdlog::logger>)>
       evaluator_factory;
 };
 
@@ -53,7 +54,7 @@ class TrainingRun {
   std::shared_ptr<spdlog::logger> log_;
   double evolution_wall_s_ = 0.0;  ///< wall time of the generations run by this process
   int evolution_steps_ = 0;
-  double episode_wall_s_ = 0.0;    ///< wall time per episode measured in this process
+  double episode_wall_s_ = 0.0;  ///< wall time per episode measured in this process
 };
 
 }  // namespace trainer

@@ -132,8 +132,8 @@ struct Look {};
 }  // namespace trainer_cmd
 
 /// Any trainer (offline coach) command.
-using TrainerCommand = std::variant<trainer_cmd::MoveBall, trainer_cmd::MovePlayer, trainer_cmd::ChangeMode,
-                                    trainer_cmd::Start, trainer_cmd::Recover, trainer_cmd::Eye, trainer_cmd::Ear,
-                                    trainer_cmd::Look>;
+using TrainerCommand =
+    std::variant<trainer_cmd::MoveBall, trainer_cmd::MovePlayer, trainer_cmd::ChangeMode, trainer_cmd::Start,
+                 trainer_cmd::Recover, trainer_cmd::Eye, trainer_cmd::Ear, trainer_cmd::Look>;
 
 }  // namespace minisim

@@ -75,12 +75,15 @@ void Simulation::apply_player_command(PlayerId id, const PlayerCommand& command,
                    p.kicked = true;
                    const PlayMode pm = state_.play_mode;
                    if (pm == PlayMode::kBeforeKickOff || pm == PlayMode::kTimeOver || pm == PlayMode::kAfterGoalLeft ||
-                       pm == PlayMode::kAfterGoalRight || pm == PlayMode::kOffSideLeft || pm == PlayMode::kOffSideRight) {
+                       pm == PlayMode::kAfterGoalRight || pm == PlayMode::kOffSideLeft ||
+                       pm == PlayMode::kOffSideRight) {
                      p.kick_fault = true;
                      return;
                    }
-                   if (physics::kick(p, t, sp, state_.ball, c.power, c.dir_deg, streams_.physics)) ++p.counts.kick;
-                   else p.kick_fault = true;
+                   if (physics::kick(p, t, sp, state_.ball, c.power, c.dir_deg, streams_.physics))
+                     ++p.counts.kick;
+                   else
+                     p.kick_fault = true;
                  },
                  [&](const cmd::Tackle&) {
                    if (frozen || !body()) return;
@@ -142,8 +145,10 @@ StartStatus Simulation::can_start() const {
   int keepers = 0, takers = 0;
   for (const auto& p : state_.players) {
     if (!p.enabled) continue;
-    if (p.side == Side::kLeft) ++keepers;
-    else ++takers;
+    if (p.side == Side::kLeft)
+      ++keepers;
+    else
+      ++takers;
   }
   if (keepers == 0) return StartStatus::kNoKeepers;
   if (takers == 0) return StartStatus::kNoTakers;
@@ -163,57 +168,57 @@ void Simulation::change_play_mode(PlayMode mode, StepEvents* events) {
 
 // What the referee says on a trainer's command joins the hear lists of the cycle (the Server sends the new lines).
 bool Simulation::apply_trainer(const TrainerCommand& command) {
-  return std::visit(
-      Overloaded{
-          [&](const trainer_cmd::MoveBall& c) {
-            state_.ball.pos = c.pos;
-            state_.ball.vel = c.vel.value_or(Vec2{});
-            state_.ball.accel = {};
-            return true;
-          },
-          [&](const trainer_cmd::MovePlayer& c) {
-            const auto side = team_side(c.team);
-            if (!side) return false;
-            const auto id = find_player(*side, c.unum);
-            if (!id) return false;
-            PlayerState& p = state_.players[*id];
-            p.pos = c.pos;
-            if (c.body_deg) p.body_deg = rcss::protocol::normalize_deg(*c.body_deg);
-            if (c.vel) p.vel = *c.vel;
-            physics::collisions(state_, params_, streams_.physics);
-            return true;
-          },
-          [&](const trainer_cmd::ChangeMode& c) {
-            if (c.mode == PlayMode::kNull || c.mode == PlayMode::kMax) return false;
-            if (c.mode == PlayMode::kPlayOn && params_.server.keepaway && can_start() != StartStatus::kReady &&
-                can_start() != StartStatus::kAlreadyStarted)
-              return false;
-            change_play_mode(c.mode, nullptr);
-            return true;
-          },
-          [&](const trainer_cmd::Start&) {
-            if (params_.server.keepaway) {
-              const StartStatus s = can_start();
-              if (s == StartStatus::kAlreadyStarted) return true;
-              if (s != StartStatus::kReady) return false;
-              change_play_mode(PlayMode::kPlayOn, nullptr);
-              return true;
-            }
-            if (state_.play_mode != PlayMode::kBeforeKickOff) return true;
-            state_.ball = {};
-            change_play_mode(PlayMode::kKickOffLeft, nullptr);
-            return true;
-          },
-          [&](const trainer_cmd::Recover&) {
-            for (auto& p : state_.players)
-              if (p.enabled) physics::recover_all(p, params_.types[static_cast<std::size_t>(p.type)], params_.server);
-            return true;
-          },
-          [&](const trainer_cmd::Eye&) { return true; },
-          [&](const trainer_cmd::Ear&) { return true; },
-          [&](const trainer_cmd::Look&) { return true; },
-      },
-      command);
+  return std::visit(Overloaded{
+                        [&](const trainer_cmd::MoveBall& c) {
+                          state_.ball.pos = c.pos;
+                          state_.ball.vel = c.vel.value_or(Vec2{});
+                          state_.ball.accel = {};
+                          return true;
+                        },
+                        [&](const trainer_cmd::MovePlayer& c) {
+                          const auto side = team_side(c.team);
+                          if (!side) return false;
+                          const auto id = find_player(*side, c.unum);
+                          if (!id) return false;
+                          PlayerState& p = state_.players[*id];
+                          p.pos = c.pos;
+                          if (c.body_deg) p.body_deg = rcss::protocol::normalize_deg(*c.body_deg);
+                          if (c.vel) p.vel = *c.vel;
+                          physics::collisions(state_, params_, streams_.physics);
+                          return true;
+                        },
+                        [&](const trainer_cmd::ChangeMode& c) {
+                          if (c.mode == PlayMode::kNull || c.mode == PlayMode::kMax) return false;
+                          if (c.mode == PlayMode::kPlayOn && params_.server.keepaway &&
+                              can_start() != StartStatus::kReady && can_start() != StartStatus::kAlreadyStarted)
+                            return false;
+                          change_play_mode(c.mode, nullptr);
+                          return true;
+                        },
+                        [&](const trainer_cmd::Start&) {
+                          if (params_.server.keepaway) {
+                            const StartStatus s = can_start();
+                            if (s == StartStatus::kAlreadyStarted) return true;
+                            if (s != StartStatus::kReady) return false;
+                            change_play_mode(PlayMode::kPlayOn, nullptr);
+                            return true;
+                          }
+                          if (state_.play_mode != PlayMode::kBeforeKickOff) return true;
+                          state_.ball = {};
+                          change_play_mode(PlayMode::kKickOffLeft, nullptr);
+                          return true;
+                        },
+                        [&](const trainer_cmd::Recover&) {
+                          for (auto& p : state_.players)
+                            if (p.enabled)
+                              physics::recover_all(p, params_.types[static_cast<std::size_t>(p.type)], params_.server);
+                          return true;
+                        },
+                        [&](const trainer_cmd::Eye&) { return true; },
+                        [&](const trainer_cmd::Ear&) { return true; },
+                        [&](const trainer_cmd::Look&) { return true; },
+                    },
+                    command);
 }
 
 }  // namespace minisim

@@ -26,14 +26,17 @@ void check(const Params& params, const Table& table, const char* prefix) {
     std::visit(
         [&](auto member) {
           using M = std::remove_cvref_t<decltype(params.*member)>;
-          if constexpr (std::is_same_v<M, double> || std::is_same_v<M, int>) value = static_cast<double>(params.*member);
-          else numeric = false;
+          if constexpr (std::is_same_v<M, double> || std::is_same_v<M, int>)
+            value = static_cast<double>(params.*member);
+          else
+            numeric = false;
         },
         info.member);
     if (!numeric) continue;
     if (!(value >= range->lo && value <= range->hi))
-      throw std::invalid_argument(std::string(prefix) + std::string(info.name) + "=" + rcss::protocol::format_number(value) +
-                                  " is out of range [" + rcss::protocol::format_number(range->lo) + ", " +
+      throw std::invalid_argument(std::string(prefix) + std::string(info.name) + "=" +
+                                  rcss::protocol::format_number(value) + " is out of range [" +
+                                  rcss::protocol::format_number(range->lo) + ", " +
                                   rcss::protocol::format_number(range->hi) + "]");
   }
 }

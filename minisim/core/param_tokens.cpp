@@ -4,16 +4,14 @@
 #include <stdexcept>
 #include <string>
 
-#include "minisim/core/param_ranges.hpp"
 #include <charconv>
 #include <cmath>
 #include <optional>
+#include "minisim/core/param_ranges.hpp"
 
 namespace minisim {
 
-bool is_param_token(std::string_view token) {
-  return token.starts_with("server::") || token.starts_with("player::");
-}
+bool is_param_token(std::string_view token) { return token.starts_with("server::") || token.starts_with("player::"); }
 
 void apply_param_token(std::string_view token, rcss::protocol::ServerParams& server,
                        rcss::protocol::PlayerParams& player) {
@@ -29,7 +27,8 @@ void apply_param_token(std::string_view token, rcss::protocol::ServerParams& ser
   const std::string_view name = rest.substr(0, eq);
   const std::string_view value = rest.substr(eq + 1);
   const std::string full = std::string(prefix) + std::string(name);
-  const auto err = is_server ? rcss::protocol::set_param(server, name, value) : rcss::protocol::set_param(player, name, value);
+  const auto err =
+      is_server ? rcss::protocol::set_param(server, name, value) : rcss::protocol::set_param(player, name, value);
   if (err == rcss::protocol::SetParamError::kUnknownName) throw std::invalid_argument("unknown parameter " + full);
   if (err == rcss::protocol::SetParamError::kBadValue)
     throw std::invalid_argument("bad value for " + full + ": '" + std::string(value) + "'");

@@ -12,6 +12,7 @@ bool is_param_token(std::string_view token);
 
 /// Sets one parameter from "server::NAME=VALUE" or "player::NAME=VALUE". Throws std::invalid_argument naming the
 /// token: "unknown parameter server::NAME", "bad value for server::NAME: VALUE", or the allowed range.
-void apply_param_token(std::string_view token, rcss::protocol::ServerParams& server, rcss::protocol::PlayerParams& player);
+void apply_param_token(std::string_view token, rcss::protocol::ServerParams& server,
+                       rcss::protocol::PlayerParams& player);
 
 }  // namespace minisim

@@ -46,7 +46,8 @@ void dash(PlayerState& p, const PlayerType& t, const ServerParams& sp, double po
   p.stamina = std::max(0.0, p.stamina - need);
   power = back ? need / -2.0 : need;
   double eff = std::fabs(p.effort * power * dash_dir_rate(sp, dir) * t.dash_power_rate);
-  if (p.pos.y < 0.0) eff /= (p.side == Side::kLeft ? sp.slowness_on_top_for_left_team : sp.slowness_on_top_for_right_team);
+  if (p.pos.y < 0.0)
+    eff /= (p.side == Side::kLeft ? sp.slowness_on_top_for_left_team : sp.slowness_on_top_for_right_team);
   if (back) dir += 180.0;
   p.accel += polar_rad(eff, (p.body_deg + dir) * std::numbers::pi / 180.0);
 }
@@ -87,8 +88,7 @@ bool kick(const PlayerState& p, const PlayerType& t, const ServerParams& sp, Bal
   Vec2 accel = polar_rad(eff, (dir + p.body_deg) * std::numbers::pi / 180.0);
   const double pos_rate = 0.5 + 0.25 * (dir_diff / 180.0 + dist_ball / t.kickable_margin);
   const double speed_rate = 0.5 + 0.5 * (len(b.vel) / (sp.ball_speed_max * sp.ball_decay));
-  const double kick_rand =
-      t.kick_rand * (p.side == Side::kLeft ? sp.kick_rand_factor_l : sp.kick_rand_factor_r);
+  const double kick_rand = t.kick_rand * (p.side == Side::kLeft ? sp.kick_rand_factor_l : sp.kick_rand_factor_r);
   const double max_rand = kick_rand * (power / sp.maxpower) * (pos_rate + speed_rate);
   const double noise_len = drand(rng, 0.0, max_rand);
   const double noise_dir = drand(rng, -std::numbers::pi, std::numbers::pi);

@@ -24,8 +24,7 @@ void Simulation::referee_step(StepEvents& events) {
   // Time: with half_time > 0 the match ends after nr_normal_halfs halves (cycles = half_time s / simulator_step ms).
   if (sp.half_time > 0 && state_.play_mode != PlayMode::kTimeOver && state_.play_mode != PlayMode::kBeforeKickOff) {
     const long half_cycles = static_cast<long>(sp.half_time) * 1000L / std::max(1, sp.simulator_step);
-    if (half_cycles > 0 && sp.nr_normal_halfs > 0 && state_.time >= half_cycles * sp.nr_normal_halfs &&
-        !sp.keepaway) {
+    if (half_cycles > 0 && sp.nr_normal_halfs > 0 && state_.time >= half_cycles * sp.nr_normal_halfs && !sp.keepaway) {
       change_play_mode(PlayMode::kTimeOver, &events);
       return;
     }
@@ -65,8 +64,10 @@ void Simulation::keepaway_count() {
   k.keepers = k.takers = 0;
   for (const auto& p : state_.players) {
     if (!p.enabled) continue;
-    if (p.side == Side::kLeft) ++k.keepers;
-    else if (p.side == Side::kRight) ++k.takers;
+    if (p.side == Side::kLeft)
+      ++k.keepers;
+    else if (p.side == Side::kRight)
+      ++k.takers;
   }
   if (episode_log_)
     episode_log_->write_header(k.keepers, k.takers, params_.server.keepaway_length, params_.server.keepaway_width);
@@ -76,7 +77,8 @@ void Simulation::keepaway_count() {
 void Simulation::keepaway_reset() {
   const ServerParams& sp = params_.server;
   KeepawayState& k = state_.keepaway;
-  if (episode_reseed_) streams_ = RandomStreams(*episode_reseed_ + 0x9e3779b97f4a7c15ULL * static_cast<std::uint64_t>(k.episode));
+  if (episode_reseed_)
+    streams_ = RandomStreams(*episode_reseed_ + 0x9e3779b97f4a7c15ULL * static_cast<std::uint64_t>(k.episode));
   auto& rng = streams_.referee;
   const double hl = sp.keepaway_length * 0.5, hw = sp.keepaway_width * 0.5;
   int slot = k.keepers > 0 ? std::uniform_int_distribution<int>(0, k.keepers - 1)(rng) : 0;
@@ -127,8 +129,10 @@ void Simulation::keepaway_step(StepEvents& events) {
   const Vec2 b = state_.ball.pos;
   const bool inside = std::fabs(b.x) < sp.keepaway_length * 0.5 && std::fabs(b.y) < sp.keepaway_width * 0.5;
   char reason = 0;
-  if (!inside) reason = 'o';
-  else if (k.takeover_count >= kTurnoverTime) reason = 't';
+  if (!inside)
+    reason = 'o';
+  else if (k.takeover_count >= kTurnoverTime)
+    reason = 't';
   if (reason != 0) {
     EpisodeEnd end{k.episode, k.episode_start, state_.time, reason};
     if (episode_log_) episode_log_->write_episode(end.episode, end.start, end.end, end.reason);

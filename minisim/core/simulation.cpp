@@ -29,12 +29,15 @@ Simulation::Simulation(const MatchParams& params, std::uint64_t seed, std::share
 Simulation::~Simulation() = default;
 
 PlayerId Simulation::add_player(Side side, std::string_view team, int unum, bool goalie, int type) {
-  if (side != Side::kLeft && side != Side::kRight) throw std::invalid_argument("add_player: side must be left or right");
+  if (side != Side::kLeft && side != Side::kRight)
+    throw std::invalid_argument("add_player: side must be left or right");
   if (type < 0 || static_cast<std::size_t>(type) >= params_.types.size())
     throw std::invalid_argument("add_player: unknown player type " + std::to_string(type));
   std::string& name = side == Side::kLeft ? team_left_ : team_right_;
-  if (name.empty()) name = std::string(team);
-  else if (name != team) throw std::invalid_argument("add_player: side already taken by team " + name);
+  if (name.empty())
+    name = std::string(team);
+  else if (name != team)
+    throw std::invalid_argument("add_player: side already taken by team " + name);
   if (unum == 0) {
     for (int u = 1; u <= 11 && unum == 0; ++u)
       if (!find_player(side, u)) unum = u;
@@ -128,13 +131,12 @@ StepEvents Simulation::step(std::span<const PlayerCommands> commands) {
   for (auto& p : state_.players) p.kicked = p.kick_fault = p.tackled = false;
   apply_commands(commands);
   const PlayMode pm = state_.play_mode;
-  const bool stopped_mode = pm == PlayMode::kAfterGoalLeft || pm == PlayMode::kAfterGoalRight ||
-                            pm == PlayMode::kOffSideLeft || pm == PlayMode::kOffSideRight ||
-                            pm == PlayMode::kFoulChargeLeft || pm == PlayMode::kFoulChargeRight ||
-                            pm == PlayMode::kFoulPushLeft || pm == PlayMode::kFoulPushRight ||
-                            pm == PlayMode::kBackPassLeft || pm == PlayMode::kBackPassRight ||
-                            pm == PlayMode::kFreeKickFaultLeft || pm == PlayMode::kFreeKickFaultRight ||
-                            pm == PlayMode::kCatchFaultLeft || pm == PlayMode::kCatchFaultRight;
+  const bool stopped_mode =
+      pm == PlayMode::kAfterGoalLeft || pm == PlayMode::kAfterGoalRight || pm == PlayMode::kOffSideLeft ||
+      pm == PlayMode::kOffSideRight || pm == PlayMode::kFoulChargeLeft || pm == PlayMode::kFoulChargeRight ||
+      pm == PlayMode::kFoulPushLeft || pm == PlayMode::kFoulPushRight || pm == PlayMode::kBackPassLeft ||
+      pm == PlayMode::kBackPassRight || pm == PlayMode::kFreeKickFaultLeft || pm == PlayMode::kFreeKickFaultRight ||
+      pm == PlayMode::kCatchFaultLeft || pm == PlayMode::kCatchFaultRight;
   if (pm == PlayMode::kBeforeKickOff) {
     for (auto& p : state_.players) p.accel = {};
     state_.ball.accel = {};
@@ -166,8 +168,10 @@ StepEvents Simulation::step(std::span<const PlayerCommands> commands) {
 int Simulation::vision_period_ms(PlayerId id) const {
   const PlayerState& p = state_.players[id];
   double period = params_.server.send_step;
-  if (p.view_width == ViewWidth::kNarrow) period *= 0.5;
-  else if (p.view_width == ViewWidth::kWide) period *= 2.0;
+  if (p.view_width == ViewWidth::kNarrow)
+    period *= 0.5;
+  else if (p.view_width == ViewWidth::kWide)
+    period *= 2.0;
   if (p.view_quality == ViewQuality::kLow) period *= 0.5;
   return std::max(1, static_cast<int>(std::lround(period)));
 }

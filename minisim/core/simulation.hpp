@@ -42,7 +42,7 @@ struct StepEvents {
   int time = 0;                              ///< the new cycle
   std::optional<PlayMode> play_mode_change;  ///< the referee changed the play mode (it is said to everyone)
   std::optional<EpisodeEnd> episode_end;
-  bool keepaway_reset = false;               ///< the field was reset ("training Keepaway 1" was said)
+  bool keepaway_reset = false;  ///< the field was reset ("training Keepaway 1" was said)
 };
 
 /// Why play_on cannot start yet.
@@ -93,7 +93,8 @@ class Simulation {
   int sees_due(PlayerId id) const { return state_.players[id].sees_due; }
   /// The ms between two sees of a player: send_step scaled by view width (x0.5 narrow, x2 wide) and quality (x0.5 low).
   int vision_period_ms(PlayerId id) const;
-  /// Fills `out` with what player `id` sees now (reuses its buffers); draws the far-object rules from the sensor stream.
+  /// Fills `out` with what player `id` sees now (reuses its buffers); draws the far-object rules from the sensor
+  /// stream.
   void visual_sensation(PlayerId id, VisualSensation& out);
   /// What player `id` heard since the last step or trainer command began (referee messages and says).
   std::span<const AuralSensation> aural_sensations(PlayerId id) const;

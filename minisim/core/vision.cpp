@@ -59,8 +59,10 @@ void Simulation::visual_sensation(PlayerId id, VisualSensation& out) {
   const bool high = self.view_quality == ViewQuality::kHigh;
   out.high_quality = high;
   double view = sp.visible_angle;
-  if (self.view_width == ViewWidth::kNarrow) view *= 0.5;
-  else if (self.view_width == ViewWidth::kWide) view *= 2.0;
+  if (self.view_width == ViewWidth::kNarrow)
+    view *= 0.5;
+  else if (self.view_width == ViewWidth::kWide)
+    view *= 2.0;
   const double half = view * 0.5;
   const double vis2 = sp.visible_distance * sp.visible_distance;
   const double head = self.body_deg + self.neck_deg;

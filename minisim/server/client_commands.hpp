@@ -17,6 +17,7 @@ using minisim::cmd::Catch;
 using minisim::cmd::ChangeView;
 using minisim::cmd::Dash;
 using minisim::cmd::Done;
+using minisim::cmd::Ear;  ///< player and coach form alike: (ear on|off ...)
 using minisim::cmd::Kick;
 using minisim::cmd::Move;
 using minisim::cmd::PointTo;
@@ -27,7 +28,6 @@ using minisim::cmd::SynchSee;
 using minisim::cmd::Tackle;
 using minisim::cmd::Turn;
 using minisim::cmd::TurnNeck;
-using minisim::cmd::Ear;  ///< player and coach form alike: (ear on|off ...)
 // Trainer commands applied by the core.
 using minisim::trainer_cmd::ChangeMode;
 using minisim::trainer_cmd::Eye;
@@ -38,24 +38,38 @@ using minisim::trainer_cmd::Recover;
 using minisim::trainer_cmd::Start;
 
 /// (change_focus DIST DIR), v19: counted only.
-struct ChangeFocus { double dist_m = 0.0; double dir_deg = 0.0; };
+struct ChangeFocus {
+  double dist_m = 0.0;
+  double dir_deg = 0.0;
+};
 /// (compression N): accepted, never applied (replies stay plain text).
-struct Compression { int level = 0; };
+struct Compression {
+  int level = 0;
+};
 /// (clang (ver MIN MAX)).
-struct Clang { int min_ver = 0; int max_ver = 0; };
+struct Clang {
+  int min_ver = 0;
+  int max_ver = 0;
+};
 /// (check_ball): trainer asks where the ball is.
 struct CheckBall {};
 /// (team_names): trainer or coach asks for the team names.
 struct TeamNames {};
 /// (change_player_type TEAM UNUM TYPE) from the trainer, (change_player_type UNUM TYPE) from a coach.
-struct ChangePlayerType { std::string team; int unum = 0; int type = 0; };
+struct ChangePlayerType {
+  std::string team;
+  int unum = 0;
+  int type = 0;
+};
 /// A trainer's or coach's (say "MSG") / (say (freeform "MSG")).
-struct CoachSay { std::string message; };
+struct CoachSay {
+  std::string message;
+};
 
 /// Any command a client can send.
-using ClientCommand = std::variant<Dash, Turn, TurnNeck, Kick, Catch, Move, Tackle, Say, PointTo, AttentionTo, ChangeView,
-                                   ChangeFocus, SenseBodyRequest, Score, Compression, Clang, Ear, Eye, SynchSee, Done, Bye,
-                                   ChangeMode, MoveBall, MovePlayer, CheckBall, Start, Recover, Look, TeamNames,
-                                   ChangePlayerType, CoachSay>;
+using ClientCommand =
+    std::variant<Dash, Turn, TurnNeck, Kick, Catch, Move, Tackle, Say, PointTo, AttentionTo, ChangeView, ChangeFocus,
+                 SenseBodyRequest, Score, Compression, Clang, Ear, Eye, SynchSee, Done, Bye, ChangeMode, MoveBall,
+                 MovePlayer, CheckBall, Start, Recover, Look, TeamNames, ChangePlayerType, CoachSay>;
 
 }  // namespace minisim::server::cmd

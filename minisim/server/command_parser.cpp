@@ -118,8 +118,10 @@ Result parse_player(std::string_view head, const Args& a, bool& unknown) {
     if (n != 2 || !u || *u < 1 || *u > 11) return std::nullopt;
     std::string_view who = a.atom(0);
     bool our = who == "our" || who == "l";  // side letters are resolved by the session; team names as "our"
-    if (who.empty() && a.at(0).is_string()) our = true;
-    else if (who.empty()) return std::nullopt;
+    if (who.empty() && a.at(0).is_string())
+      our = true;
+    else if (who.empty())
+      return std::nullopt;
     if (who == "opp" || who == "r") our = false;
     return cmd::AttentionTo{false, our, *u};
   }
@@ -127,15 +129,22 @@ Result parse_player(std::string_view head, const Args& a, bool& unknown) {
     if (n < 1 || n > 2) return std::nullopt;
     cmd::ChangeView v;
     const std::string_view w = a.atom(0);
-    if (w == "narrow") v.width = rp::ViewWidth::kNarrow;
-    else if (w == "normal") v.width = rp::ViewWidth::kNormal;
-    else if (w == "wide") v.width = rp::ViewWidth::kWide;
-    else return std::nullopt;
+    if (w == "narrow")
+      v.width = rp::ViewWidth::kNarrow;
+    else if (w == "normal")
+      v.width = rp::ViewWidth::kNormal;
+    else if (w == "wide")
+      v.width = rp::ViewWidth::kWide;
+    else
+      return std::nullopt;
     if (n == 2) {
       const std::string_view q = a.atom(1);
-      if (q == "high") v.quality = rp::ViewQuality::kHigh;
-      else if (q == "low") v.quality = rp::ViewQuality::kLow;
-      else return std::nullopt;
+      if (q == "high")
+        v.quality = rp::ViewQuality::kHigh;
+      else if (q == "low")
+        v.quality = rp::ViewQuality::kLow;
+      else
+        return std::nullopt;
     }
     return v;
   }
@@ -173,11 +182,16 @@ Result parse_common(std::string_view head, const Args& a, bool& unknown) {
       Args inner(a.doc(), first);
       for (std::size_t i = 0; i < inner.size(); ++i) {
         const std::string_view opt = inner.atom(i);
-        if (opt == "our" || opt == "l") ear.our = true;
-        else if (opt == "opp" || opt == "r") ear.our = false;
-        else if (opt == "partial") ear.complete = false;
-        else if (opt == "complete") ear.complete = true;
-        else if (!inner.at(i).is_string() && !(inner.at(i).is_atom() && !opt.empty())) return std::nullopt;
+        if (opt == "our" || opt == "l")
+          ear.our = true;
+        else if (opt == "opp" || opt == "r")
+          ear.our = false;
+        else if (opt == "partial")
+          ear.complete = false;
+        else if (opt == "complete")
+          ear.complete = true;
+        else if (!inner.at(i).is_string() && !(inner.at(i).is_atom() && !opt.empty()))
+          return std::nullopt;
       }
     }
     return ear;
@@ -319,8 +333,10 @@ void CommandParser::parse(ClientKind kind, std::string_view datagram, ParsedComm
       unknown = false;
       r = kind == ClientKind::kPlayer ? parse_player(head, args, unknown) : parse_coach(kind, head, args, unknown);
     }
-    if (r) out.commands.push_back(std::move(*r));
-    else fail(unknown ? kUnknown : kIllegalForm);
+    if (r)
+      out.commands.push_back(std::move(*r));
+    else
+      fail(unknown ? kUnknown : kIllegalForm);
   }
 }
 

@@ -26,10 +26,10 @@ struct ParsedCommands {
 /// (init TEAM (version V) [(goalie)]), (init (version V)) for the trainer, (reconnect TEAM UNUM).
 struct InitRequest {
   bool reconnect = false;
-  std::string team;       ///< empty for the trainer
-  int version = 3;        ///< rcssserver's default when (version V) is absent
+  std::string team;  ///< empty for the trainer
+  int version = 3;   ///< rcssserver's default when (version V) is absent
   bool goalie = false;
-  int unum = 0;           ///< reconnect only
+  int unum = 0;  ///< reconnect only
 };
 
 /// Reusable parser (keeps its buffers between calls). Never throws on wire input.

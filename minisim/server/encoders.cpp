@@ -172,8 +172,10 @@ void encode_see(const VisualSensation& s, int version, std::string& out) {
         w.ch(' ');
         w.num(std::rint(*p.point_dir_deg));
       }
-      if (p.tackling) w.lit(" t");
-      else if (p.kicking && version >= 13) w.lit(" k");
+      if (p.tackling)
+        w.lit(" t");
+      else if (p.kicking && version >= 13)
+        w.lit(" k");
     }
     w.ch(')');
   }
@@ -197,9 +199,7 @@ void encode_player_hear(const AuralSensation& s, std::string& out) {
       out += s.message;
       out += ')';
       return;
-    case AuralSensation::Sender::kSelf:
-      out += " self ";
-      break;
+    case AuralSensation::Sender::kSelf: out += " self "; break;
     case AuralSensation::Sender::kTeammate:
       out += ' ';
       append_rounded(out, s.dir_deg);
@@ -212,9 +212,7 @@ void encode_player_hear(const AuralSensation& s, std::string& out) {
       append_rounded(out, s.dir_deg);
       out += " opp ";
       break;
-    case AuralSensation::Sender::kTrainer:
-      out += " coach ";
-      break;
+    case AuralSensation::Sender::kTrainer: out += " coach "; break;
   }
   append_quoted(out, s.message);
   out += ')';
@@ -276,8 +274,10 @@ void encode_see_global(const GlobalSensation& s, int version, std::string& out, 
       out += ' ';
       append_rounded(out, *p.point_dir_deg);
     }
-    if (p.tackling) out += " t";
-    else if (p.kicking && version >= 13) out += " k";
+    if (p.tackling)
+      out += " t";
+    else if (p.kicking && version >= 13)
+      out += " k";
     out += ')';
   }
   out += ')';

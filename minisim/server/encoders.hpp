@@ -12,11 +12,13 @@ namespace minisim::server {
 /// Appends a number as rcssserver's ostreams print it (%g: 6 significant digits, "-0" kept).
 void append_number(std::string& out, double value);
 
-/// Appends (sense_body T ...) in the form of `version` (v12 no capacity; v14-v17 15.0.1's "(foul  (charged"; v18+ focus).
+/// Appends (sense_body T ...) in the form of `version` (v12 no capacity; v14-v17 15.0.1's "(foul  (charged"; v18+
+/// focus).
 void encode_sense_body(const BodySensation& s, int version, std::string& out);
 /// Appends (see T ...): landmarks, ball, players, lines in rcssserver's order.
 void encode_see(const VisualSensation& s, int version, std::string& out);
-/// Appends a player's (hear ...): (hear T referee MSG), (hear T self "m"), (hear T DIR our UNUM "m"), (hear T DIR opp "m").
+/// Appends a player's (hear ...): (hear T referee MSG), (hear T self "m"), (hear T DIR our UNUM "m"), (hear T DIR opp
+/// "m").
 void encode_player_hear(const AuralSensation& s, std::string& out);
 /// Appends a trainer's referee hear: (hear referee T MSG); an online coach's is the player form (hear T referee MSG).
 void encode_trainer_referee_hear(int time, std::string_view message, std::string& out);

@@ -22,7 +22,6 @@ namespace {
 
 namespace rp = rcss::protocol;
 
-
 std::string joined(const std::string& dir, std::string_view name) {
   if (dir.empty()) return std::string(name);
   return dir.back() == '/' ? dir + std::string(name) : dir + "/" + std::string(name);
@@ -45,8 +44,9 @@ std::string team_name_score(std::string_view left, int left_score, std::string_v
 void check_version(const ServerParams& sp) {
   const int version = sp.game_log_version;
   if (version != 4 && version != 5)
-    throw std::invalid_argument("server::game_log_version=" + std::to_string(version) +
-                                ": minisim writes the text game log only (versions 4 and 5; rcssserver's 1-3 are binary)");
+    throw std::invalid_argument(
+        "server::game_log_version=" + std::to_string(version) +
+        ": minisim writes the text game log only (versions 4 and 5; rcssserver's 1-3 are binary)");
 }
 
 }  // namespace
@@ -66,7 +66,8 @@ std::string game_log_final_path(const ServerParams& sp, const std::tm& start_loc
 GameLogWriter::GameLogWriter(std::ostream& out, const MatchParams& params, const std::tm& start_local_time,
                              std::shared_ptr<spdlog::logger> logger)
     : out_(&out), params_(params), start_(start_local_time), log_(std::move(logger)) {
-  if (!log_) log_ = std::make_shared<spdlog::logger>("minisim.gamelog", std::make_shared<spdlog::sinks::null_sink_mt>());
+  if (!log_)
+    log_ = std::make_shared<spdlog::logger>("minisim.gamelog", std::make_shared<spdlog::sinks::null_sink_mt>());
   check_version(params_.server);
   line_.reserve(8192);
   *out_ << "ULG" << params_.server.game_log_version << '\n'
@@ -81,8 +82,7 @@ std::shared_ptr<GameLogWriter> GameLogWriter::open(const MatchParams& params, co
   const ServerParams& sp = params.server;
   check_version(sp);
   if (logger && sp.game_log_compression != 0)
-    logger->warn("server::game_log_compression={}: minisim writes the game log uncompressed",
-                 sp.game_log_compression);
+    logger->warn("server::game_log_compression={}: minisim writes the game log uncompressed", sp.game_log_compression);
   if (logger && sp.record_messages)
     logger->warn("server::record_messages=true: minisim does not write the messages to the game log");
   if (!sp.game_log_dir.empty()) {
@@ -95,8 +95,8 @@ std::shared_ptr<GameLogWriter> GameLogWriter::open(const MatchParams& params, co
   const std::string path = game_log_open_path(sp);
   auto file = std::make_unique<std::ofstream>(path, std::ios::binary | std::ios::trunc);
   if (!*file)
-    throw std::runtime_error("cannot open the game log '" + path + "' for writing (server::game_log_dir=" +
-                             sp.game_log_dir + ")");
+    throw std::runtime_error("cannot open the game log '" + path +
+                             "' for writing (server::game_log_dir=" + sp.game_log_dir + ")");
   auto writer = std::make_shared<GameLogWriter>(*file, params, start_local_time, std::move(logger));
   writer->file_ = std::move(file);
   writer->path_ = path;
@@ -127,7 +127,8 @@ void GameLogWriter::write_cycle(const Simulation& sim) {
     last_score_left_ = st.score_left;
     last_score_right_ = st.score_right;
     *out_ << "(team " << st.time << ' ' << (left.empty() ? std::string_view("null") : left) << ' '
-          << (right.empty() ? std::string_view("null") : right) << ' ' << st.score_left << ' ' << st.score_right << ")\n";
+          << (right.empty() ? std::string_view("null") : right) << ' ' << st.score_left << ' ' << st.score_right
+          << ")\n";
   }
   write_show(sim);
   out_->flush();
@@ -155,7 +156,8 @@ std::string GameLogWriter::finish(const Simulation& sim) {
   if (!file_) return path_;
   file_->close();
   if (params_.server.game_log_fixed) return path_;
-  const std::string final_path = game_log_final_path(params_.server, start_, left, st.score_left, right, st.score_right);
+  const std::string final_path =
+      game_log_final_path(params_.server, start_, left, st.score_left, right, st.score_right);
   std::error_code ec;
   std::filesystem::rename(path_, final_path, ec);
   if (ec) {

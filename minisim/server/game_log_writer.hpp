@@ -31,7 +31,8 @@ std::string game_log_open_path(const rcss::protocol::ServerParams& sp);
 /// The name rcssserver renames a non-fixed log to at the end: game_log_dir / [strftime(log_date_format, start)]
 /// + "LEFT_SL-vs-RIGHT_SR.rcg" (an empty team is "null"); with game_log_fixed, game_log_open_path.
 std::string game_log_final_path(const rcss::protocol::ServerParams& sp, const std::tm& start_local_time,
-                                std::string_view left_team, int left_score, std::string_view right_team, int right_score);
+                                std::string_view left_team, int left_score, std::string_view right_team,
+                                int right_score);
 
 /// Writes the header and parameter lines at once, then (playmode ...), (team ...) and (show ...) after every step,
 /// and the (msg T 1 "(result ...)") line at the end, in rcssserver's format.
@@ -69,9 +70,9 @@ class GameLogWriter {
   std::tm start_{};
   std::shared_ptr<spdlog::logger> log_;
   std::string path_;
-  std::string line_;                       ///< reusable show buffer
-  std::optional<PlayMode> last_mode_;      ///< none: nothing written yet (rcssserver's PM_Null)
-  std::string last_left_, last_right_;     ///< team names last written
+  std::string line_;                    ///< reusable show buffer
+  std::optional<PlayMode> last_mode_;   ///< none: nothing written yet (rcssserver's PM_Null)
+  std::string last_left_, last_right_;  ///< team names last written
   int last_score_left_ = 0, last_score_right_ = 0;
   bool wrote_time_over_ = false;
   bool finished_ = false;

@@ -12,27 +12,27 @@ namespace minisim::server::mon {
 std::optional<int> parse_dispinit(std::string_view datagram);
 
 struct Bye {};
-struct Start {};                       ///< (dispstart): kick off
-struct MovePlayer {                    ///< (dispplayer SIDE UNUM X Y ANGLE): SIDE 1 left, -1 right; X, Y in 1/16 m
+struct Start {};     ///< (dispstart): kick off
+struct MovePlayer {  ///< (dispplayer SIDE UNUM X Y ANGLE): SIDE 1 left, -1 right; X, Y in 1/16 m
   int side = 0, unum = 0;
   double x_m = 0.0, y_m = 0.0, body_deg = 0.0;
 };
-struct Discard {                       ///< (dispdiscard SIDE UNUM)
+struct Discard {  ///< (dispdiscard SIDE UNUM)
   int side = 0, unum = 0;
 };
-struct Foul {                          ///< (dispfoul X Y SIDE): a drop ball (SIDE 0) or a free kick
+struct Foul {  ///< (dispfoul X Y SIDE): a drop ball (SIDE 0) or a free kick
   double x_m = 0.0, y_m = 0.0;
   int side = 0;
 };
-struct Card {                          ///< (dispcard SIDE UNUM yellow|red)
+struct Card {  ///< (dispcard SIDE UNUM yellow|red)
   int side = 0, unum = 0;
   bool red = false;
 };
-struct Compression {                   ///< (compression LEVEL)
+struct Compression {  ///< (compression LEVEL)
   int level = 0;
 };
-struct TrainerStart {};                ///< (start), accepted in coach mode
-struct Invalid {};                     ///< anything else: answered (error illegal_command_form)
+struct TrainerStart {};  ///< (start), accepted in coach mode
+struct Invalid {};       ///< anything else: answered (error illegal_command_form)
 
 using Command = std::variant<Bye, Start, MovePlayer, Discard, Foul, Card, Compression, TrainerStart, Invalid>;
 

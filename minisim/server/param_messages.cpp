@@ -17,19 +17,28 @@ struct VersionedKey {
 
 // rcssserver's addParam version tags for the keys newer than protocol 12 (serverparam.cpp).
 constexpr std::array kServerKeysAfter12{
-    VersionedKey{"extra_half_time", 13},    VersionedKey{"stamina_capacity", 13},
-    VersionedKey{"max_dash_angle", 13},     VersionedKey{"min_dash_angle", 13},
-    VersionedKey{"dash_angle_step", 13},    VersionedKey{"side_dash_rate", 13},
-    VersionedKey{"back_dash_rate", 13},     VersionedKey{"max_dash_power", 13},
-    VersionedKey{"min_dash_power", 13},     VersionedKey{"tackle_rand_factor", 14},
-    VersionedKey{"foul_detect_probability", 14}, VersionedKey{"foul_exponent", 14},
-    VersionedKey{"foul_cycles", 14},        VersionedKey{"golden_goal", 14},
+    VersionedKey{"extra_half_time", 13},
+    VersionedKey{"stamina_capacity", 13},
+    VersionedKey{"max_dash_angle", 13},
+    VersionedKey{"min_dash_angle", 13},
+    VersionedKey{"dash_angle_step", 13},
+    VersionedKey{"side_dash_rate", 13},
+    VersionedKey{"back_dash_rate", 13},
+    VersionedKey{"max_dash_power", 13},
+    VersionedKey{"min_dash_power", 13},
+    VersionedKey{"tackle_rand_factor", 14},
+    VersionedKey{"foul_detect_probability", 14},
+    VersionedKey{"foul_exponent", 14},
+    VersionedKey{"foul_cycles", 14},
+    VersionedKey{"golden_goal", 14},
     VersionedKey{"red_card_probability", 15},
 };
 
 constexpr std::array kPlayerKeysAfter12{
-    VersionedKey{"catchable_area_l_stretch_max", 14}, VersionedKey{"catchable_area_l_stretch_min", 14},
-    VersionedKey{"foul_detect_probability_delta_factor", 14}, VersionedKey{"kick_power_rate_delta_max", 14},
+    VersionedKey{"catchable_area_l_stretch_max", 14},
+    VersionedKey{"catchable_area_l_stretch_min", 14},
+    VersionedKey{"foul_detect_probability_delta_factor", 14},
+    VersionedKey{"kick_power_rate_delta_max", 14},
     VersionedKey{"kick_power_rate_delta_min", 14},
 };
 
@@ -39,12 +48,12 @@ struct ExtraKey {
   std::string_view value;
 };
 constexpr std::array kServerKeysV19{
-    ExtraKey{"dist_noise_rate", "0.0125"},        ExtraKey{"fixed_teamname_l", "\"\""},
-    ExtraKey{"fixed_teamname_r", "\"\""},         ExtraKey{"focus_dist_noise_rate", "0.0125"},
-    ExtraKey{"illegal_defense_dist_x", "16.5"},   ExtraKey{"illegal_defense_duration", "20"},
-    ExtraKey{"illegal_defense_number", "0"},      ExtraKey{"illegal_defense_width", "40.32"},
-    ExtraKey{"land_dist_noise_rate", "0.00125"},  ExtraKey{"land_focus_dist_noise_rate", "0.00125"},
-    ExtraKey{"max_catch_angle", "90"},            ExtraKey{"min_catch_angle", "-90"},
+    ExtraKey{"dist_noise_rate", "0.0125"},       ExtraKey{"fixed_teamname_l", "\"\""},
+    ExtraKey{"fixed_teamname_r", "\"\""},        ExtraKey{"focus_dist_noise_rate", "0.0125"},
+    ExtraKey{"illegal_defense_dist_x", "16.5"},  ExtraKey{"illegal_defense_duration", "20"},
+    ExtraKey{"illegal_defense_number", "0"},     ExtraKey{"illegal_defense_width", "40.32"},
+    ExtraKey{"land_dist_noise_rate", "0.00125"}, ExtraKey{"land_focus_dist_noise_rate", "0.00125"},
+    ExtraKey{"max_catch_angle", "90"},           ExtraKey{"min_catch_angle", "-90"},
 };
 
 // Keys rcssserver 15.0.1 tags 999 (serverparam.cpp): no client gets them, only its game log, with these values.
@@ -70,8 +79,12 @@ void append_pair(std::string& out, std::string_view name, std::string_view value
 
 }  // namespace
 
-bool server_param_in_version(std::string_view name, int version) { return in_version(kServerKeysAfter12, name, version); }
-bool player_param_in_version(std::string_view name, int version) { return in_version(kPlayerKeysAfter12, name, version); }
+bool server_param_in_version(std::string_view name, int version) {
+  return in_version(kServerKeysAfter12, name, version);
+}
+bool player_param_in_version(std::string_view name, int version) {
+  return in_version(kPlayerKeysAfter12, name, version);
+}
 
 namespace {
 
@@ -96,8 +109,8 @@ std::string server_param_text_with(const rp::ServerParams& params, int version, 
 }  // namespace
 
 std::string server_param_text(const rp::ServerParams& params, int version) {
-  return server_param_text_with(params, version, version >= 19 ? std::span<const ExtraKey>(kServerKeysV19)
-                                                               : std::span<const ExtraKey>());
+  return server_param_text_with(
+      params, version, version >= 19 ? std::span<const ExtraKey>(kServerKeysV19) : std::span<const ExtraKey>());
 }
 
 std::string server_param_log_text(const rp::ServerParams& params) {

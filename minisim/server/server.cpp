@@ -31,8 +31,10 @@ std::optional<Target> to_core(const cmd::ClientCommand& c) {
   return std::visit(
       [](const auto& x) -> std::optional<Target> {
         using T = std::decay_t<decltype(x)>;
-        if constexpr (is_alternative<T, Target>::value) return Target{x};
-        else return std::nullopt;
+        if constexpr (is_alternative<T, Target>::value)
+          return Target{x};
+        else
+          return std::nullopt;
       },
       c);
 }
@@ -119,8 +121,10 @@ void Server::receive(ClientKind kind, ClientId client, std::string_view datagram
   for (const auto& c : parsed_.commands) {
     // a bye drops the session: stop at once
     if (sessions_.find(client) == sessions_.end()) break;
-    if (s.kind == ClientKind::kPlayer) handle_player(client, s, c);
-    else handle_coach(client, s, c);
+    if (s.kind == ClientKind::kPlayer)
+      handle_player(client, s, c);
+    else
+      handle_coach(client, s, c);
   }
   (void)now_ms;
 }
@@ -163,9 +167,13 @@ void Server::handle_monitor(ClientId client, std::string_view datagram) {
   } else if (const auto* d = std::get_if<mon::Discard>(&c); d && d->side != 1 && d->side != -1) {
     log_->warn("monitor client {}: dispdiscard side {} is neither 1 (left) nor -1 (right); ignored", client, d->side);
   } else if (const auto* mp = std::get_if<mon::MovePlayer>(&c)) {
-    TrainerCommand move = cmd::MovePlayer{std::string(sim_->team_name(mp->side < 0 ? Side::kRight : Side::kLeft)), mp->unum,
-                                          {mp->x_m, mp->y_m}, mp->body_deg, Vec2{0.0, 0.0}};
-    if (!apply_trainer(move)) log_->warn("monitor client {}: dispplayer {} {}: no such player", client, mp->side, mp->unum);
+    TrainerCommand move = cmd::MovePlayer{std::string(sim_->team_name(mp->side < 0 ? Side::kRight : Side::kLeft)),
+                                          mp->unum,
+                                          {mp->x_m, mp->y_m},
+                                          mp->body_deg,
+                                          Vec2{0.0, 0.0}};
+    if (!apply_trainer(move))
+      log_->warn("monitor client {}: dispplayer {} {}: no such player", client, mp->side, mp->unum);
   } else if (const auto* d = std::get_if<mon::Discard>(&c)) {
     const auto id = sim_->find_player(d->side < 0 ? Side::kRight : Side::kLeft, d->unum);
     if (id) {
@@ -202,7 +210,8 @@ void Server::send_monitor_shows() {
 void Server::handle_init(ClientKind kind, ClientId client, std::string_view datagram) {
   auto req = parser_.parse_init(kind, datagram);
   if (!req) {
-    log_->warn("client {}: refused first message '{}'", client, datagram.substr(0, std::min<std::size_t>(datagram.size(), 80)));
+    log_->warn("client {}: refused first message '{}'", client,
+               datagram.substr(0, std::min<std::size_t>(datagram.size(), 80)));
     send(client, "(error illegal_command_form)");
     outbox_.drop(client);
     return;
@@ -230,8 +239,10 @@ void Server::handle_init(ClientKind kind, ClientId client, std::string_view data
       s.side = *side;
     } else {
       if (!side) {
-        if (sim_->team_name(Side::kLeft).empty()) side = Side::kLeft;
-        else if (sim_->team_name(Side::kRight).empty()) side = Side::kRight;
+        if (sim_->team_name(Side::kLeft).empty())
+          side = Side::kLeft;
+        else if (sim_->team_name(Side::kRight).empty())
+          side = Side::kRight;
       }
       if (!side) {
         send(client, "(error no_more_team_or_player_or_goalie)");
@@ -260,7 +271,8 @@ void Server::handle_init(ClientKind kind, ClientId client, std::string_view data
       send(client, "(ok synch_see)");
       pending_[s.player].commands.emplace_back(minisim::cmd::SynchSee{});
     }
-    log_->info("player {} {} {} joined (protocol {}, client {})", req->team, side_text(s.side), ps.unum, version, client);
+    log_->info("player {} {} {} joined (protocol {}, client {})", req->team, side_text(s.side), ps.unum, version,
+               client);
     return;
   }
   if (kind == ClientKind::kTrainer) {
@@ -328,8 +340,8 @@ void Server::handle_player(ClientId client, Session& s, const cmd::ClientCommand
   if (std::holds_alternative<cmd::Score>(c)) {
     const auto& st = sim_->state();
     const bool left = s.side == Side::kLeft;
-    send(client, "(score " + std::to_string(st.time) + " " + std::to_string(left ? st.score_left : st.score_right) + " " +
-                     std::to_string(left ? st.score_right : st.score_left) + ")");
+    send(client, "(score " + std::to_string(st.time) + " " + std::to_string(left ? st.score_left : st.score_right) +
+                     " " + std::to_string(left ? st.score_right : st.score_left) + ")");
     return;
   }
   if (const auto* comp = std::get_if<cmd::Compression>(&c)) {
@@ -341,7 +353,8 @@ void Server::handle_player(ClientId client, Session& s, const cmd::ClientCommand
     return;
   }
   if (std::holds_alternative<cmd::ChangeFocus>(c)) return;
-  if (std::holds_alternative<cmd::SynchSee>(c)) send(client, "(ok synch_see)");  // v19 focus: accepted, no effect in 15.0.1's model
+  if (std::holds_alternative<cmd::SynchSee>(c))
+    send(client, "(ok synch_see)");  // v19 focus: accepted, no effect in 15.0.1's model
   if (const auto* say = std::get_if<cmd::Say>(&c)) {
     const auto& ps = sim_->state().players[s.player];
     const std::string_view team = sim_->team_name(s.side);
@@ -376,7 +389,8 @@ void Server::handle_coach(ClientId client, Session& s, const cmd::ClientCommand&
   } else if (std::holds_alternative<cmd::TeamNames>(c)) {
     std::string r = "(ok team_names";
     for (Side side : {Side::kLeft, Side::kRight})
-      if (!sim_->team_name(side).empty()) r += " (team " + side_text(side) + " " + std::string(sim_->team_name(side)) + ")";
+      if (!sim_->team_name(side).empty())
+        r += " (team " + side_text(side) + " " + std::string(sim_->team_name(side)) + ")";
     send(client, r + ")");
   } else if (std::holds_alternative<cmd::CheckBall>(c)) {
     send(client, "(ok check_ball " + std::to_string(time) + " in_field)");
@@ -420,7 +434,8 @@ bool Server::apply_trainer(const TrainerCommand& command) {
   std::vector<std::size_t> heard_before(order_.size(), 0);
   for (std::size_t i = 0; i < order_.size(); ++i) {
     const Session& s = sessions_[order_[i]];
-    heard_before[i] = s.kind == ClientKind::kPlayer ? sim_->aural_sensations(s.player).size() : sim_->trainer_aural().size();
+    heard_before[i] =
+        s.kind == ClientKind::kPlayer ? sim_->aural_sensations(s.player).size() : sim_->trainer_aural().size();
   }
   const bool ok = sim_->apply_trainer(command);
   for (std::size_t i = 0; i < order_.size(); ++i) {
@@ -438,8 +453,10 @@ void Server::send_hear(ClientId client, const Session& s, const AuralSensation& 
     encode_player_hear(a, text_);
   } else {
     if (a.sender != AuralSensation::Sender::kReferee) return;
-    if (s.kind == ClientKind::kTrainer) encode_trainer_referee_hear(a.time, a.message, text_);
-    else encode_player_hear(a, text_);
+    if (s.kind == ClientKind::kTrainer)
+      encode_trainer_referee_hear(a.time, a.message, text_);
+    else
+      encode_player_hear(a, text_);
   }
   send(client, text_);
 }
@@ -457,8 +474,10 @@ void Server::try_start(std::int64_t now_ms, bool in_step) {
   if (status == StartStatus::kReady) {
     // Inside a step (rcssserver's referee starts play during the step, the clock still at 0) the play_on joins that
     // step's referee hears; on a trainer's command it is heard at once.
-    if (in_step) sim_->apply_trainer(cmd::Start{});
-    else apply_trainer(cmd::Start{});
+    if (in_step)
+      sim_->apply_trainer(cmd::Start{});
+    else
+      apply_trainer(cmd::Start{});
     start_requested_ = false;
     log_->info("kick off at cycle {}", sim_->state().time);
   } else if (status == StartStatus::kAlreadyStarted) {

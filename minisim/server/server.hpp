@@ -39,10 +39,10 @@ class Outbox {
 
 /// Behaviour that is not an rcssserver parameter.
 struct ServerOptions {
-  int max_episodes = 0;                 ///< finish after this many keepaway episodes (0: never)
-  std::int64_t synch_timeout_ms = 1250; ///< synchronous mode: a cycle goes on without a client after this (ms)
-  int absent_after_missed = 20;         ///< consecutive missed cycles after which a silent client is not waited for
-  std::int64_t idle_cycle_ms = 100;     ///< synchronous mode with nobody connected before kick-off: cycle period (ms)
+  int max_episodes = 0;                  ///< finish after this many keepaway episodes (0: never)
+  std::int64_t synch_timeout_ms = 1250;  ///< synchronous mode: a cycle goes on without a client after this (ms)
+  int absent_after_missed = 20;          ///< consecutive missed cycles after which a silent client is not waited for
+  std::int64_t idle_cycle_ms = 100;      ///< synchronous mode with nobody connected before kick-off: cycle period (ms)
   /// Synchronous mode, game time 0: least ms between thinks. rcssserver sleeps 50 ms there, which the minisim program
   /// (wall clock) copies; drivers in virtual time (in-process matches, tests) leave it at 0.
   std::int64_t prekickoff_think_ms = 0;
@@ -51,11 +51,11 @@ struct ServerOptions {
 
 /// Counters for logs, tests and benchmarks.
 struct ServerStats {
-  std::int64_t cycles = 0;              ///< steps run
+  std::int64_t cycles = 0;  ///< steps run
   std::int64_t datagrams_in = 0;
   std::int64_t datagrams_out = 0;
-  std::int64_t bad_commands = 0;        ///< commands refused with an error reply
-  std::int64_t missed_cycles = 0;       ///< synchronous cycles that went on without a client's (done)
+  std::int64_t bad_commands = 0;           ///< commands refused with an error reply
+  std::int64_t missed_cycles = 0;          ///< synchronous cycles that went on without a client's (done)
   std::int64_t monitor_datagrams_out = 0;  ///< shows and replies to monitors
 };
 
@@ -91,12 +91,12 @@ class Server {
   struct Session {
     ClientKind kind = ClientKind::kPlayer;
     int version = 3;
-    PlayerId player = 0;        ///< players only
-    Side side = Side::kNeutral; ///< players and online coaches
+    PlayerId player = 0;         ///< players only
+    Side side = Side::kNeutral;  ///< players and online coaches
     bool eye = false, ear = false;
-    bool awaiting_done = false; ///< think sent, done not yet received
-    int missed = 0;             ///< consecutive synchronous cycles without (done)
-    int see_count = 0;          ///< synchronous mode: visual ticks since the last see (rcssserver's send count)
+    bool awaiting_done = false;  ///< think sent, done not yet received
+    int missed = 0;              ///< consecutive synchronous cycles without (done)
+    int see_count = 0;           ///< synchronous mode: visual ticks since the last see (rcssserver's send count)
   };
 
   void handle_init(ClientKind kind, ClientId client, std::string_view datagram);
@@ -136,29 +136,29 @@ class Server {
     ClientId client = 0;
     int version = 3;
   };
-  std::vector<Monitor> monitors_;              ///< in connection order; never waited for in synchronous mode
-  std::vector<ClientId> order_;                ///< clients in connection order (deterministic sending)
+  std::vector<Monitor> monitors_;  ///< in connection order; never waited for in synchronous mode
+  std::vector<ClientId> order_;    ///< clients in connection order (deterministic sending)
   struct DeferredInit {
     ClientKind kind;
     ClientId client;
     std::string datagram;
   };
-  std::vector<DeferredInit> deferred_inits_;   ///< inits sent during the pause before a think, read after it
+  std::vector<DeferredInit> deferred_inits_;  ///< inits sent during the pause before a think, read after it
   /// Thinks to nobody before the first player's init is read: rcssserver's loop runs from its start, so the first
   /// player joins at a chance third of its 300 ms period of see ticks (which sets whose sees come after the think
   /// at synch_offset 60); minisim draws that third from its seed (0, 1 or 2).
   int first_join_thinks_ = 0;
-  std::vector<PlayerCommands> pending_;        ///< per player id, commands for the next step
-  std::string text_;                           ///< reusable encode buffer
+  std::vector<PlayerCommands> pending_;  ///< per player id, commands for the next step
+  std::string text_;                     ///< reusable encode buffer
   VisualSensation visual_;
-  SynchSchedule schedule_;                     ///< synchronous mode: rcssserver's loop in virtual time
-  std::vector<SynchEvent> events_;             ///< reusable event buffer
+  SynchSchedule schedule_;          ///< synchronous mode: rcssserver's loop in virtual time
+  std::vector<SynchEvent> events_;  ///< reusable event buffer
   ServerStats stats_;
   bool started_clock_ = false;
   std::int64_t first_step_ms_ = 0;
   std::int64_t next_cycle_ms_ = 0;
   std::int64_t think_sent_ms_ = 0;
-  std::int64_t next_think_ms_ = 0;             ///< before the clock starts: the earliest time of the next cycle
+  std::int64_t next_think_ms_ = 0;  ///< before the clock starts: the earliest time of the next cycle
   bool think_outstanding_ = false;
   bool start_requested_ = false;
   bool start_wait_logged_ = false;

@@ -29,7 +29,8 @@ int parse_count(const std::string& flag, const std::string& value) {
 }
 
 void check_port(const std::string& name, int port) {
-  if (port < 0 || port > 65535) throw UsageError("server::" + name + "=" + std::to_string(port) + " is out of range [0, 65535]");
+  if (port < 0 || port > 65535)
+    throw UsageError("server::" + name + "=" + std::to_string(port) + " is out of range [0, 65535]");
 }
 
 }  // namespace
@@ -78,9 +79,12 @@ ServerConfig parse_command_line(const std::vector<std::string>& args) {
       static const char* kLevels[] = {"trace", "debug", "info", "warn", "error", "critical", "off"};
       bool ok = false;
       for (const char* l : kLevels) ok = ok || c.log_level == l;
-      if (!ok) throw UsageError("--log-level " + c.log_level + ": expected one of trace, debug, info, warn, error, critical, off");
+      if (!ok)
+        throw UsageError("--log-level " + c.log_level +
+                         ": expected one of trace, debug, info, warn, error, critical, off");
     } else {
-      throw UsageError("unknown argument " + token + " (parameters are server::NAME=VALUE or player::NAME=VALUE; see --help)");
+      throw UsageError("unknown argument " + token +
+                       " (parameters are server::NAME=VALUE or player::NAME=VALUE; see --help)");
     }
   }
   check_port("port", c.server.port);
@@ -104,7 +108,8 @@ std::string help_text() {
         "  --seed S           random seed (also server::random_seed=S); drawn and logged when absent\n"
         "  --bind ADDR        address to listen on (default 127.0.0.1)\n"
         "  --synch-timeout-ms T  synchronous mode: go on without a client's (done) after T ms (default 1250)\n"
-        "  --absent-after N   stop waiting for a client that missed N cycles in a row, until it talks again (default 20)\n"
+        "  --absent-after N   stop waiting for a client that missed N cycles in a row, until it talks again (default "
+        "20)\n"
         "  --log-level L      trace, debug, info, warn, error, critical, off (default info)\n"
         "  --help             this text\n\n"
         "Server parameters (server::NAME=VALUE; default, unit, meaning):\n";

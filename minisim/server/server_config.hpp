@@ -28,7 +28,7 @@ struct ServerConfig {
   int absent_after = 20;              ///< --absent-after: missed cycles after which a silent client is not waited for
   std::string bind_address = "127.0.0.1";
   std::string log_level = "info";
-  bool help = false;                  ///< --help was given: print help_text() and exit 0
+  bool help = false;  ///< --help was given: print help_text() and exit 0
 };
 
 /// Parses argv (without argv[0]). Throws UsageError naming the token, the value and the allowed range.

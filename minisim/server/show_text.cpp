@@ -17,7 +17,7 @@ namespace rp = rcss::protocol;
 constexpr double kPosPrec = 0.0001;  ///< rcssserver's SerializerMonitorStdv3::PREC (m, m/cycle)
 constexpr double kDegPrec = 0.001;   ///< DPREC (deg)
 constexpr int kPlayersPerSide = 11;
-constexpr double kPitchWidth = 68.0; ///< ServerParam::PITCH_WIDTH (m): disabled players wait 3 m beyond the side line
+constexpr double kPitchWidth = 68.0;  ///< ServerParam::PITCH_WIDTH (m): disabled players wait 3 m beyond the side line
 
 // rcssserver's PlayerState bits (types.h) that minisim's state carries.
 constexpr unsigned kStand = 0x1, kKick = 0x2, kKickFault = 0x4, kGoalie = 0x8;

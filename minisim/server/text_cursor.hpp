@@ -54,8 +54,10 @@ class TextCursor {
   }
   /// Hands the text to the string.
   void finish() {
-    if (in_place_) out_.resize(start_ + static_cast<std::size_t>(p_ - begin_));
-    else out_.append(begin_, p_);
+    if (in_place_)
+      out_.resize(start_ + static_cast<std::size_t>(p_ - begin_));
+    else
+      out_.append(begin_, p_);
   }
 
  private:

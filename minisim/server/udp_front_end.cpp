@@ -7,10 +7,10 @@
 #include <sys/socket.h>
 
 #include <array>
-#include <cerrno>
-#include <cstring>
 #include <boost/asio.hpp>
+#include <cerrno>
 #include <chrono>
+#include <cstring>
 #include <map>
 #include <stdexcept>
 #include <unordered_map>
@@ -51,7 +51,7 @@ struct UdpFrontEnd::Impl {
   Server* server = nullptr;
   bool by_signal = false;
   bool poll_posted = false;
-  std::int64_t armed_ms = -1;  ///< deadline the timer is armed for (-1: none)
+  std::int64_t armed_ms = -1;   ///< deadline the timer is armed for (-1: none)
   std::vector<ClientId> dirty;  ///< clients with queued datagrams
   std::vector<mmsghdr> mmsg;
   static constexpr std::size_t kBatch = 8;  ///< datagrams per recvmmsg
@@ -79,11 +79,12 @@ struct UdpFrontEnd::Impl {
   }
 
   void listen(Listener& l) {
-    l.socket.async_receive_from(asio::buffer(l.buf), l.from, [this, &l](const boost::system::error_code& ec, std::size_t n) {
-      if (ec == asio::error::operation_aborted) return;
-      if (!ec) on_first(l, n);
-      listen(l);
-    });
+    l.socket.async_receive_from(asio::buffer(l.buf), l.from,
+                                [this, &l](const boost::system::error_code& ec, std::size_t n) {
+                                  if (ec == asio::error::operation_aborted) return;
+                                  if (!ec) on_first(l, n);
+                                  listen(l);
+                                });
   }
 
   void on_first(Listener& l, std::size_t n) {
@@ -191,7 +192,8 @@ struct UdpFrontEnd::Impl {
       }
       std::size_t sent = 0;
       while (sent < c.queued) {
-        const int n = ::sendmmsg(c.socket->native_handle(), msgs.data() + sent, static_cast<unsigned>(c.queued - sent), 0);
+        const int n =
+            ::sendmmsg(c.socket->native_handle(), msgs.data() + sent, static_cast<unsigned>(c.queued - sent), 0);
         if (n <= 0) {
           log->debug("client {}: send failed: {}", id, std::strerror(errno));
           break;
@@ -249,9 +251,11 @@ struct UdpFrontEnd::Impl {
   }
 };
 
-UdpFrontEnd::UdpFrontEnd(const UdpConfig& config, std::shared_ptr<spdlog::logger> logger) : impl_(std::make_unique<Impl>()) {
-  impl_->log = logger ? std::move(logger)
-                      : std::make_shared<spdlog::logger>("minisim.udp", std::make_shared<spdlog::sinks::null_sink_mt>());
+UdpFrontEnd::UdpFrontEnd(const UdpConfig& config, std::shared_ptr<spdlog::logger> logger)
+    : impl_(std::make_unique<Impl>()) {
+  impl_->log = logger
+                   ? std::move(logger)
+                   : std::make_shared<spdlog::logger>("minisim.udp", std::make_shared<spdlog::sinks::null_sink_mt>());
   boost::system::error_code ec;
   impl_->address = asio::ip::make_address(config.bind_address, ec);
   if (ec) throw std::invalid_argument("--bind " + config.bind_address + ": not an IP address");

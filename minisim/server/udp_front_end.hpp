@@ -17,9 +17,9 @@ namespace minisim::server {
 /// Where to listen.
 struct UdpConfig {
   std::string bind_address = "127.0.0.1";
-  int player_port = 6000;   ///< server::port
-  int trainer_port = 6001;  ///< server::coach_port
-  int olcoach_port = 6002;  ///< server::olcoach_port
+  int player_port = 6000;      ///< server::port
+  int trainer_port = 6001;     ///< server::coach_port
+  int olcoach_port = 6002;     ///< server::olcoach_port
   bool handle_signals = true;  ///< stop cleanly on SIGINT / SIGTERM
 };
 

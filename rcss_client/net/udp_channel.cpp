@@ -3,8 +3,8 @@
 
 #include <poll.h>
 
-#include <boost/asio/ip/udp.hpp>
 #include <boost/asio/io_context.hpp>
+#include <boost/asio/ip/udp.hpp>
 
 #include <array>
 #include <sstream>
@@ -44,7 +44,10 @@ struct UdpChannel::Impl {
     std::ostringstream os;
     const auto ms = options.reply_timeout.count();
     os << "no reply from " << options.host << ':' << options.port << " after ";
-    if (ms % 1000 == 0) os << ms / 1000 << " s"; else os << ms << " ms";
+    if (ms % 1000 == 0)
+      os << ms / 1000 << " s";
+    else
+      os << ms << " ms";
     return os.str();
   }
 };

@@ -19,10 +19,10 @@ class NoReplyError : public std::runtime_error {
 
 /// Where to talk to and how long to wait for the first answer.
 struct UdpChannelOptions {
-  std::string host = "127.0.0.1";                  ///< server host name or address
-  std::uint16_t port = 6000;                       ///< the server's well-known port (6000 player, 6001 trainer)
-  std::chrono::milliseconds reply_timeout{3000};   ///< no reply this long after the first send: NoReplyError
-  bool follow_reply_port = true;                   ///< send to the source port of the server's first reply
+  std::string host = "127.0.0.1";                 ///< server host name or address
+  std::uint16_t port = 6000;                      ///< the server's well-known port (6000 player, 6001 trainer)
+  std::chrono::milliseconds reply_timeout{3000};  ///< no reply this long after the first send: NoReplyError
+  bool follow_reply_port = true;                  ///< send to the source port of the server's first reply
 };
 
 /// A UDP client socket: the first datagram goes to host:port, later ones to wherever the first reply

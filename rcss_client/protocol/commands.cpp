@@ -54,14 +54,20 @@ CommandWriter& CommandWriter::init(std::string_view team, double version, bool g
   if (goalie) buf_ += " (goalie)";
   return close();
 }
-CommandWriter& CommandWriter::reconnect(std::string_view team, int unum) { return open("reconnect").word(team).integer(unum).close(); }
+CommandWriter& CommandWriter::reconnect(std::string_view team, int unum) {
+  return open("reconnect").word(team).integer(unum).close();
+}
 CommandWriter& CommandWriter::bye() { return open("bye").close(); }
 CommandWriter& CommandWriter::move(double x, double y) { return open("move").num(x).num(y).close(); }
 CommandWriter& CommandWriter::dash(double power) { return open("dash").num(power).close(); }
-CommandWriter& CommandWriter::dash(double power, double dir_deg) { return open("dash").num(power).num(dir_deg).close(); }
+CommandWriter& CommandWriter::dash(double power, double dir_deg) {
+  return open("dash").num(power).num(dir_deg).close();
+}
 CommandWriter& CommandWriter::turn(double moment_deg) { return open("turn").num(moment_deg).close(); }
 CommandWriter& CommandWriter::turn_neck(double angle_deg) { return open("turn_neck").num(angle_deg).close(); }
-CommandWriter& CommandWriter::kick(double power, double dir_deg) { return open("kick").num(power).num(dir_deg).close(); }
+CommandWriter& CommandWriter::kick(double power, double dir_deg) {
+  return open("kick").num(power).num(dir_deg).close();
+}
 CommandWriter& CommandWriter::tackle(double power_or_dir) { return open("tackle").num(power_or_dir).close(); }
 CommandWriter& CommandWriter::tackle(double dir_deg, bool foul) {
   open("tackle").num(dir_deg);
@@ -77,8 +83,10 @@ CommandWriter& CommandWriter::change_view(ViewWidthCmd width, ViewQualityCmd qua
     case ViewWidthCmd::kNormal: word("normal"); break;
     case ViewWidthCmd::kWide: word("wide"); break;
   }
-  if (quality == ViewQualityCmd::kHigh) word("high");
-  else if (quality == ViewQualityCmd::kLow) word("low");
+  if (quality == ViewQualityCmd::kHigh)
+    word("high");
+  else if (quality == ViewQualityCmd::kLow)
+    word("low");
   return close();
 }
 
@@ -91,7 +99,9 @@ CommandWriter& CommandWriter::say(std::string_view message) {
   return close();
 }
 
-CommandWriter& CommandWriter::pointto(double dist, double dir_deg) { return open("pointto").num(dist).num(dir_deg).close(); }
+CommandWriter& CommandWriter::pointto(double dist, double dir_deg) {
+  return open("pointto").num(dist).num(dir_deg).close();
+}
 CommandWriter& CommandWriter::pointto_off() { return open("pointto").word("off").close(); }
 CommandWriter& CommandWriter::attentionto(TeamRef team, int unum) {
   return open("attentionto").word(team == TeamRef::kOur ? "our" : "opp").integer(unum).close();
@@ -102,10 +112,14 @@ CommandWriter& CommandWriter::ear(bool on, EarTeam team, EarMode mode) {
   open("ear");
   buf_ += " (";
   buf_ += on ? "on" : "off";
-  if (team == EarTeam::kOur) word("our");
-  else if (team == EarTeam::kOpp) word("opp");
-  if (mode == EarMode::kPartial) word("partial");
-  else if (mode == EarMode::kComplete) word("complete");
+  if (team == EarTeam::kOur)
+    word("our");
+  else if (team == EarTeam::kOpp)
+    word("opp");
+  if (mode == EarMode::kPartial)
+    word("partial");
+  else if (mode == EarMode::kComplete)
+    word("complete");
   return close().close();
 }
 
@@ -122,7 +136,9 @@ CommandWriter& CommandWriter::trainer_init(double version) {
 CommandWriter& CommandWriter::eye(bool on) { return open("eye").word(on ? "on" : "off").close(); }
 CommandWriter& CommandWriter::trainer_ear(bool on) { return open("ear").word(on ? "on" : "off").close(); }
 CommandWriter& CommandWriter::start() { return open("start").close(); }
-CommandWriter& CommandWriter::move_ball(double x, double y) { return open("move").word("(ball)").num(x).num(y).close(); }
+CommandWriter& CommandWriter::move_ball(double x, double y) {
+  return open("move").word("(ball)").num(x).num(y).close();
+}
 CommandWriter& CommandWriter::move_ball(double x, double y, double vx, double vy) {
   return open("move").word("(ball)").num(x).num(y).num(0.0).num(vx).num(vy).close();
 }
@@ -137,14 +153,16 @@ CommandWriter& CommandWriter::move_player(std::string_view team, int unum, doubl
   buf_ += " (player";
   return word(team).integer(unum).close().num(x).num(y).num(dir_deg).close();
 }
-CommandWriter& CommandWriter::move_player(std::string_view team, int unum, double x, double y, double dir_deg, double vx,
-                                          double vy) {
+CommandWriter& CommandWriter::move_player(std::string_view team, int unum, double x, double y, double dir_deg,
+                                          double vx, double vy) {
   open("move");
   buf_ += " (player";
   return word(team).integer(unum).close().num(x).num(y).num(dir_deg).num(vx).num(vy).close();
 }
 
-CommandWriter& CommandWriter::change_mode(std::string_view play_mode) { return open("change_mode").word(play_mode).close(); }
+CommandWriter& CommandWriter::change_mode(std::string_view play_mode) {
+  return open("change_mode").word(play_mode).close();
+}
 CommandWriter& CommandWriter::look() { return open("look").close(); }
 CommandWriter& CommandWriter::recover() { return open("recover").close(); }
 CommandWriter& CommandWriter::change_player_type(std::string_view team, int unum, int type) {

@@ -12,8 +12,10 @@ namespace {
 /// The message part: one string's contents, or the verbatim text of the remaining elements.
 Result read_message(const SDocument& doc, const SNode* first, const SNode& msg, std::string& out) {
   if (first == nullptr) return missing(doc, msg, "heard message");
-  if (first->is_string() && first->next == SNode::kNone) out.assign(first->text);
-  else out.assign(rest_text(doc, *first, msg));
+  if (first->is_string() && first->next == SNode::kNone)
+    out.assign(first->text);
+  else
+    out.assign(rest_text(doc, *first, msg));
   return std::nullopt;
 }
 
@@ -50,16 +52,22 @@ Result decode_hear(const SDocument& doc, const SNode& msg, Hear& out) {
   }
   if (!s->is_atom()) return error_at(doc, *s, ErrorKind::kBadValue, "expected the sender");
   const std::string_view who = s->text;
-  if (who == "referee") out.sender = HearSender::kReferee;
-  else if (who == "self") out.sender = HearSender::kSelf;
-  else if (who == "online_coach_left") out.sender = HearSender::kOnlineCoachLeft;
-  else if (who == "online_coach_right") out.sender = HearSender::kOnlineCoachRight;
-  else if (who == "coach") out.sender = HearSender::kCoach;
+  if (who == "referee")
+    out.sender = HearSender::kReferee;
+  else if (who == "self")
+    out.sender = HearSender::kSelf;
+  else if (who == "online_coach_left")
+    out.sender = HearSender::kOnlineCoachLeft;
+  else if (who == "online_coach_right")
+    out.sender = HearSender::kOnlineCoachRight;
+  else if (who == "coach")
+    out.sender = HearSender::kCoach;
   else {
     // A player: (hear T DIR our UNUM "msg"), (hear T DIR opp "msg"), or the old (hear T DIR "msg").
     double dir = 0.0;
     if (auto e = read_double(doc, s, msg, "speaker direction", dir)) return e;
-    if (dir < -180.0 || dir > 180.0) return error_at(doc, *s, ErrorKind::kBadValue, "speaker direction outside [-180, 180]");
+    if (dir < -180.0 || dir > 180.0)
+      return error_at(doc, *s, ErrorKind::kBadValue, "speaker direction outside [-180, 180]");
     out.dir_deg = dir;
     out.sender = HearSender::kPlayer;
     const SNode* m = doc.next(*s);

@@ -1,5 +1,6 @@
 // Decoders of the short replies: think, ok, error, warning and change_player_type.
-// Sample: (think), (ok eye on), (error illegal_command_form), (warning message_not_null_terminated), (change_player_type 2 5),
+// Sample: (think), (ok eye on), (error illegal_command_form), (warning message_not_null_terminated),
+// (change_player_type 2 5),
 //         (score 3000 1 0)
 #include <climits>
 
@@ -15,8 +16,10 @@ Result decode_ok(const SDocument& doc, const SNode& msg, Ok& out) {
   if (auto e = read_atom(doc, w, msg, "what the ok confirms", what)) return e;
   out.what.assign(what);
   const SNode* rest = doc.next(*w);
-  if (rest != nullptr) out.rest.assign(rest_text(doc, *rest, msg));
-  else out.rest.clear();
+  if (rest != nullptr)
+    out.rest.assign(rest_text(doc, *rest, msg));
+  else
+    out.rest.clear();
   return std::nullopt;
 }
 
@@ -24,8 +27,10 @@ namespace {
 Result decode_text_reply(const SDocument& doc, const SNode& msg, std::string& out, std::string_view what) {
   const SNode* first = doc.child(msg, 1);
   if (first == nullptr) return missing(doc, msg, what);
-  if (first->is_string() && first->next == SNode::kNone) out.assign(first->text);
-  else out.assign(rest_text(doc, *first, msg));
+  if (first->is_string() && first->next == SNode::kNone)
+    out.assign(first->text);
+  else
+    out.assign(rest_text(doc, *first, msg));
   return std::nullopt;
 }
 }  // namespace

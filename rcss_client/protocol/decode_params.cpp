@@ -16,7 +16,8 @@ Result read_pair(const SDocument& doc, const SNode& pair, std::string_view& name
   if (!n->is_atom()) return error_at(doc, *n, ErrorKind::kBadValue, "a parameter name must be a word");
   name = n->text;
   value = doc.next(*n);
-  if (value->is_list()) return error_at(doc, *value, ErrorKind::kBadValue, "a parameter value must be a word or a string");
+  if (value->is_list())
+    return error_at(doc, *value, ErrorKind::kBadValue, "a parameter value must be a word or a string");
   return std::nullopt;
 }
 

@@ -47,10 +47,12 @@ Result decode_see_global(const SDocument& doc, const SNode& msg, SeeGlobal& out)
       if (out.ball) return error_at(doc, *obj, ErrorKind::kBadValue, "a second ball");
       out.ball = SeeGlobal::Ball{{v[0], v[1]}, {v[2], v[3]}};
     } else if (kind == "p") {
-      if (n != 6 && n != 7) return error_at(doc, *obj, ErrorKind::kBadValue, "a player takes x y vx vy body neck [point]");
+      if (n != 6 && n != 7)
+        return error_at(doc, *obj, ErrorKind::kBadValue, "a player takes x y vx vy body neck [point]");
       const SNode* team = doc.child(*name, 1);
       const SNode* unum = team != nullptr ? doc.next(*team) : nullptr;
-      if (team == nullptr || !team->is_string()) return error_at(doc, *name, ErrorKind::kBadValue, "expected a quoted team");
+      if (team == nullptr || !team->is_string())
+        return error_at(doc, *name, ErrorKind::kBadValue, "expected a quoted team");
       SeeGlobal::Player& p = out.players.emplace_back();
       p.team.assign(team->text);
       if (auto e = read_int_in(doc, unum, *name, "uniform number", 1, 11, p.unum)) return e;

@@ -74,10 +74,14 @@ Result decode_collision(const SDocument& doc, const SNode& item, SenseBody& out)
     std::string_view what = c->is_list() ? doc.head(*c) : (c->is_atom() ? c->text : std::string_view{});
     if (c->is_list() && c->child_count != 1) what = {};
     if (what == "none" && item.child_count == 2) continue;
-    if (what == "ball") out.collided_ball = true;
-    else if (what == "player") out.collided_player = true;
-    else if (what == "post") out.collided_post = true;
-    else return error_at(doc, *c, ErrorKind::kBadValue, "collision must be none, ball, player or post");
+    if (what == "ball")
+      out.collided_ball = true;
+    else if (what == "player")
+      out.collided_player = true;
+    else if (what == "post")
+      out.collided_post = true;
+    else
+      return error_at(doc, *c, ErrorKind::kBadValue, "collision must be none, ball, player or post");
   }
   return std::nullopt;
 }
@@ -100,19 +104,27 @@ Result decode_view_mode(const SDocument& doc, const SNode& item, SenseBody& out)
   if (auto e = expect_count(doc, item, 3, "view_mode")) return e;
   const SNode* q = doc.child(item, 1);
   const SNode* w = doc.next(*q);
-  if (q->is_atom() && q->text == "high") out.view_quality = ViewQuality::kHigh;
-  else if (q->is_atom() && q->text == "low") out.view_quality = ViewQuality::kLow;
-  else return error_at(doc, *q, ErrorKind::kBadValue, "view quality must be high or low");
-  if (w->is_atom() && w->text == "narrow") out.view_width = ViewWidth::kNarrow;
-  else if (w->is_atom() && w->text == "normal") out.view_width = ViewWidth::kNormal;
-  else if (w->is_atom() && w->text == "wide") out.view_width = ViewWidth::kWide;
-  else return error_at(doc, *w, ErrorKind::kBadValue, "view width must be narrow, normal or wide");
+  if (q->is_atom() && q->text == "high")
+    out.view_quality = ViewQuality::kHigh;
+  else if (q->is_atom() && q->text == "low")
+    out.view_quality = ViewQuality::kLow;
+  else
+    return error_at(doc, *q, ErrorKind::kBadValue, "view quality must be high or low");
+  if (w->is_atom() && w->text == "narrow")
+    out.view_width = ViewWidth::kNarrow;
+  else if (w->is_atom() && w->text == "normal")
+    out.view_width = ViewWidth::kNormal;
+  else if (w->is_atom() && w->text == "wide")
+    out.view_width = ViewWidth::kWide;
+  else
+    return error_at(doc, *w, ErrorKind::kBadValue, "view width must be narrow, normal or wide");
   return std::nullopt;
 }
 
 Result decode_stamina(const SDocument& doc, const SNode& item, SenseBody& out) {
   if (item.child_count < 3) return missing(doc, item, "stamina and effort");
-  if (item.child_count > 4) return error_at(doc, *doc.child(item, 4), ErrorKind::kBadValue, "too many values in stamina");
+  if (item.child_count > 4)
+    return error_at(doc, *doc.child(item, 4), ErrorKind::kBadValue, "too many values in stamina");
   const SNode* s = doc.child(item, 1);
   if (auto e = read_double(doc, s, item, "stamina", out.stamina)) return e;
   if (auto e = read_double(doc, doc.next(*s), item, "effort", out.effort)) return e;
@@ -156,23 +168,36 @@ Result decode_sense_body(const SDocument& doc, const SNode& msg, SenseBody& out)
       seen |= kHeadAngle;
       r = expect_count(doc, *item, 2, "head_angle");
       if (!r) r = read_double(doc, doc.child(*item, 1), *item, "head_angle", out.head_angle_deg);
-    } else if (name == "kick") r = read_count(doc, *item, "kick count", out.kick_count);
-    else if (name == "dash") r = read_count(doc, *item, "dash count", out.dash_count);
-    else if (name == "turn") r = read_count(doc, *item, "turn count", out.turn_count);
-    else if (name == "say") r = read_count(doc, *item, "say count", out.say_count);
-    else if (name == "turn_neck") r = read_count(doc, *item, "turn_neck count", out.turn_neck_count);
-    else if (name == "catch") r = read_count(doc, *item, "catch count", out.catch_count);
-    else if (name == "move") r = read_count(doc, *item, "move count", out.move_count);
-    else if (name == "change_view") r = read_count(doc, *item, "change_view count", out.change_view_count);
+    } else if (name == "kick")
+      r = read_count(doc, *item, "kick count", out.kick_count);
+    else if (name == "dash")
+      r = read_count(doc, *item, "dash count", out.dash_count);
+    else if (name == "turn")
+      r = read_count(doc, *item, "turn count", out.turn_count);
+    else if (name == "say")
+      r = read_count(doc, *item, "say count", out.say_count);
+    else if (name == "turn_neck")
+      r = read_count(doc, *item, "turn_neck count", out.turn_neck_count);
+    else if (name == "catch")
+      r = read_count(doc, *item, "catch count", out.catch_count);
+    else if (name == "move")
+      r = read_count(doc, *item, "move count", out.move_count);
+    else if (name == "change_view")
+      r = read_count(doc, *item, "change_view count", out.change_view_count);
     else if (name == "change_focus") {
       int n = 0;
       r = read_count(doc, *item, "change_focus count", n);
       out.change_focus_count = n;
-    } else if (name == "arm") r = decode_arm(doc, *item, out.arm);
-    else if (name == "focus") r = decode_focus(doc, *item, out.focus);
-    else if (name == "tackle") r = decode_tackle(doc, *item, out.tackle);
-    else if (name == "collision") r = decode_collision(doc, *item, out);
-    else if (name == "foul") r = decode_foul(doc, *item, out.foul.emplace(SenseBody::Foul{}));
+    } else if (name == "arm")
+      r = decode_arm(doc, *item, out.arm);
+    else if (name == "focus")
+      r = decode_focus(doc, *item, out.focus);
+    else if (name == "tackle")
+      r = decode_tackle(doc, *item, out.tackle);
+    else if (name == "collision")
+      r = decode_collision(doc, *item, out);
+    else if (name == "foul")
+      r = decode_foul(doc, *item, out.foul.emplace(SenseBody::Foul{}));
     else if (name == "focus_point") {
       auto& fp = out.focus_point.emplace(SenseBody::FocusPoint{});
       r = decode_two(doc, *item, "focus_point", fp.dist, fp.dir_deg);

@@ -39,7 +39,8 @@ Result read_int_in(const SDocument& doc, const SNode* n, const SNode& parent, st
   return std::nullopt;
 }
 
-Result read_atom(const SDocument& doc, const SNode* n, const SNode& parent, std::string_view what, std::string_view& out) {
+Result read_atom(const SDocument& doc, const SNode* n, const SNode& parent, std::string_view what,
+                 std::string_view& out) {
   if (n == nullptr) return missing(doc, parent, what);
   if (!n->is_atom()) return error_at(doc, *n, ErrorKind::kBadValue, "expected a word for " + std::string(what));
   out = n->text;
@@ -65,7 +66,8 @@ std::string_view rest_text(const SDocument& doc, const SNode& first, const SNode
   const std::size_t begin = first.offset;
   const std::size_t end = list.offset + list.text.size() - 1;  // the closing parenthesis
   std::string_view s = doc.source().substr(begin, end - begin);
-  while (!s.empty() && (s.back() == ' ' || s.back() == '\t' || s.back() == '\n' || s.back() == '\r')) s.remove_suffix(1);
+  while (!s.empty() && (s.back() == ' ' || s.back() == '\t' || s.back() == '\n' || s.back() == '\r'))
+    s.remove_suffix(1);
   return s;
 }
 

@@ -29,7 +29,8 @@ Result read_int(const SDocument& doc, const SNode* n, const SNode& parent, std::
 Result read_int_in(const SDocument& doc, const SNode* n, const SNode& parent, std::string_view what, int lo, int hi,
                    int& out);
 /// Reads node `n` as an atom.
-Result read_atom(const SDocument& doc, const SNode* n, const SNode& parent, std::string_view what, std::string_view& out);
+Result read_atom(const SDocument& doc, const SNode* n, const SNode& parent, std::string_view what,
+                 std::string_view& out);
 
 /// Fails unless `list` has exactly `count` children (head included).
 Result expect_count(const SDocument& doc, const SNode& list, std::uint32_t count, std::string_view what);

@@ -9,19 +9,26 @@
 namespace rcss::protocol {
 
 void MessageDecoder::stash(Message& out) {
-  if (auto* see = std::get_if<See>(&out)) see_cache_ = std::move(*see);
-  else if (auto* glob = std::get_if<SeeGlobal>(&out)) see_global_cache_ = std::move(*glob);
-  else if (auto* hear = std::get_if<Hear>(&out)) hear_cache_ = std::move(*hear);
+  if (auto* see = std::get_if<See>(&out))
+    see_cache_ = std::move(*see);
+  else if (auto* glob = std::get_if<SeeGlobal>(&out))
+    see_global_cache_ = std::move(*glob);
+  else if (auto* hear = std::get_if<Hear>(&out))
+    hear_cache_ = std::move(*hear);
 }
 
 template <typename T>
 T& MessageDecoder::prepare(Message& out) {
   if (auto* same = std::get_if<T>(&out)) return *same;
   stash(out);
-  if constexpr (std::is_same_v<T, See>) return out.emplace<See>(std::move(see_cache_));
-  else if constexpr (std::is_same_v<T, SeeGlobal>) return out.emplace<SeeGlobal>(std::move(see_global_cache_));
-  else if constexpr (std::is_same_v<T, Hear>) return out.emplace<Hear>(std::move(hear_cache_));
-  else return out.emplace<T>();
+  if constexpr (std::is_same_v<T, See>)
+    return out.emplace<See>(std::move(see_cache_));
+  else if constexpr (std::is_same_v<T, SeeGlobal>)
+    return out.emplace<SeeGlobal>(std::move(see_global_cache_));
+  else if constexpr (std::is_same_v<T, Hear>)
+    return out.emplace<Hear>(std::move(hear_cache_));
+  else
+    return out.emplace<T>();
 }
 
 std::optional<DecodeError> MessageDecoder::decode(std::string_view text, Message& out) {
@@ -79,8 +86,7 @@ std::optional<DecodeError> MessageDecoder::decode(std::string_view text, Message
     case 'c':
       if (head == "change_player_type") return decode_change_player_type(doc_, *msg, prepare<ChangePlayerType>(out));
       break;
-    default:
-      break;
+    default: break;
   }
   return error_at(doc_, *doc_.first_child(*msg), ErrorKind::kUnknownMessage,
                   "unknown message '" + std::string(head.substr(0, 32)) + "'");

@@ -1,5 +1,5 @@
-// MessageDecoder: one server datagram's text -> a typed Message, reusing its buffers so steady-state decoding allocates nothing.
-// Sample: (see 12 ((f c) 10.2 -3) ((b) 5 0 0.1 2) ((p "Takers" 1) 6 0 0 0 118 118)) -> See
+// MessageDecoder: one server datagram's text -> a typed Message, reusing its buffers so steady-state decoding allocates
+// nothing. Sample: (see 12 ((f c) 10.2 -3) ((b) 5 0 0.1 2) ((p "Takers" 1) 6 0 0 0 118 118)) -> See
 #pragma once
 
 #include <optional>

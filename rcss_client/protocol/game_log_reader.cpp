@@ -156,7 +156,8 @@ class ShowParser {
     Fields idf(doc_, *id);
     const auto side = side_of(idf.take()->text);
     const auto unum = int_of(idf.take());
-    if (!side || !unum || *unum < 1 || *unum > 11 || !idf.at_end()) return fault(id, e, "expected (l|r UNUM) with UNUM 1-11");
+    if (!side || !unum || *unum < 1 || *unum > 11 || !idf.at_end())
+      return fault(id, e, "expected (l|r UNUM) with UNUM 1-11");
     p.side = *side;
     p.unum = *unum;
     const auto type = int_of(f.peek());
@@ -198,7 +199,8 @@ class ShowParser {
         p.effort = st[1];
         p.recovery = st[2];
         if (!g.at_end()) {
-          if (!numbers(g, &st[3], 1) || !g.at_end()) return fault(s, e, "expected (s STAMINA EFFORT RECOVERY [CAPACITY])");
+          if (!numbers(g, &st[3], 1) || !g.at_end())
+            return fault(s, e, "expected (s STAMINA EFFORT RECOVERY [CAPACITY])");
           p.stamina_capacity = st[3];
         }
       } else if (h == "f") {
@@ -263,7 +265,8 @@ std::optional<GameLogError> GameLogReader::read_line(std::string_view line, std:
   }
   SParser parser;
   SDocument doc;
-  if (auto err = parser.parse(line, doc)) return error(err->offset, std::string(error_kind_name(err->kind)) + ": " + err->detail);
+  if (auto err = parser.parse(line, doc))
+    return error(err->offset, std::string(error_kind_name(err->kind)) + ": " + err->detail);
   const SNode* top = doc.first();
   if (!top || !top->is_list() || doc.next(*top)) return error(0, "expected one parenthesised expression per line");
   const std::string_view head = doc.head(*top);
@@ -307,9 +310,12 @@ std::optional<GameLogError> GameLogReader::read_line(std::string_view line, std:
     MessageDecoder decoder;
     Message msg;
     if (auto err = decoder.decode(line, msg)) return error(err->offset, err->to_string());
-    if (auto* sp = std::get_if<ServerParamMsg>(&msg)) out.server_params = sp->params;
-    else if (auto* pp = std::get_if<PlayerParamMsg>(&msg)) out.player_params = pp->params;
-    else if (auto* pt = std::get_if<PlayerTypeMsg>(&msg)) out.player_types.push_back(pt->type);
+    if (auto* sp = std::get_if<ServerParamMsg>(&msg))
+      out.server_params = sp->params;
+    else if (auto* pp = std::get_if<PlayerParamMsg>(&msg))
+      out.player_params = pp->params;
+    else if (auto* pt = std::get_if<PlayerTypeMsg>(&msg))
+      out.player_types.push_back(pt->type);
     return std::nullopt;
   }
   if (head.empty()) return error(0, "expected a line that starts with a name, as (show ...)");

@@ -21,20 +21,20 @@ namespace rcss::protocol {
 /// One player of a show: ((l 1) TYPE STATE x y vx vy body neck [arm_x arm_y] (v h 90) (s ...) [(f l 2)] (c ...)).
 struct GameLogPlayer {
   Side side = Side::kNeutral;
-  int unum = 0;                  ///< 1..11
-  int type = 0;                  ///< heterogeneous player type id
-  std::uint32_t state = 0;       ///< rcssserver's state bits (0: disabled, 0x1 stand, 0x2 kick, 0x8 goalie, ...)
-  Vec2 pos;                      ///< m, field frame (the left side's)
-  Vec2 vel;                      ///< m/cycle
-  double body_deg = 0.0;         ///< body direction, field frame
-  double neck_deg = 0.0;         ///< neck relative to the body
+  int unum = 0;                    ///< 1..11
+  int type = 0;                    ///< heterogeneous player type id
+  std::uint32_t state = 0;         ///< rcssserver's state bits (0: disabled, 0x1 stand, 0x2 kick, 0x8 goalie, ...)
+  Vec2 pos;                        ///< m, field frame (the left side's)
+  Vec2 vel;                        ///< m/cycle
+  double body_deg = 0.0;           ///< body direction, field frame
+  double neck_deg = 0.0;           ///< neck relative to the body
   std::optional<Vec2> arm_target;  ///< m, while pointing
-  bool view_high = true;         ///< (v h|l WIDTH)
+  bool view_high = true;           ///< (v h|l WIDTH)
   double view_width_deg = 90.0;
   double stamina = 0.0, effort = 0.0, recovery = 0.0;
-  std::optional<double> stamina_capacity;  ///< v4+ logs
+  std::optional<double> stamina_capacity;     ///< v4+ logs
   std::optional<std::pair<Side, int>> focus;  ///< (f SIDE UNUM)
-  std::vector<int> counts;       ///< (c kick dash turn catch move turn_neck change_view say tackle pointto attentionto)
+  std::vector<int> counts;  ///< (c kick dash turn catch move turn_neck change_view say tackle pointto attentionto)
   /// False for a slot nobody plays (state 0).
   bool enabled() const { return state != 0; }
 };
@@ -46,7 +46,7 @@ struct GameLogShow {
   Vec2 ball_pos;                    ///< m
   Vec2 ball_vel;                    ///< m/cycle
   std::vector<GameLogPlayer> players;
-  std::size_t line = 0;             ///< 1-based line in the file
+  std::size_t line = 0;  ///< 1-based line in the file
   /// The player of `side` and `unum`, or nullptr.
   const GameLogPlayer* player(Side side, int unum) const;
 };

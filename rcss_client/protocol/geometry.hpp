@@ -16,9 +16,21 @@ struct Vec2 {
   constexpr Vec2 operator*(double k) const { return {x * k, y * k}; }
   constexpr Vec2 operator/(double k) const { return {x / k, y / k}; }
   constexpr Vec2 operator-() const { return {-x, -y}; }
-  constexpr Vec2& operator+=(Vec2 o) { x += o.x; y += o.y; return *this; }
-  constexpr Vec2& operator-=(Vec2 o) { x -= o.x; y -= o.y; return *this; }
-  constexpr Vec2& operator*=(double k) { x *= k; y *= k; return *this; }
+  constexpr Vec2& operator+=(Vec2 o) {
+    x += o.x;
+    y += o.y;
+    return *this;
+  }
+  constexpr Vec2& operator-=(Vec2 o) {
+    x -= o.x;
+    y -= o.y;
+    return *this;
+  }
+  constexpr Vec2& operator*=(double k) {
+    x *= k;
+    y *= k;
+    return *this;
+  }
   constexpr bool operator==(const Vec2&) const = default;
 
   /// Length in the vector's unit.
@@ -39,8 +51,10 @@ inline constexpr double kRadPerDeg = std::numbers::pi / 180.0;
 /// Wraps an angle in degrees into (-180, 180].
 inline double normalize_deg(double deg) {
   deg = std::fmod(deg, 360.0);
-  if (deg > 180.0) deg -= 360.0;
-  else if (deg <= -180.0) deg += 360.0;
+  if (deg > 180.0)
+    deg -= 360.0;
+  else if (deg <= -180.0)
+    deg += 360.0;
   return deg;
 }
 

@@ -6,13 +6,13 @@
 namespace rcss::protocol {
 namespace {
 
-constexpr double kHalfL = kPitchLength / 2.0;                 // 52.5
-constexpr double kHalfW = kPitchWidth / 2.0;                  // 34
-constexpr double kOutX = kHalfL + kPitchMargin;               // 57.5
-constexpr double kOutY = kHalfW + kPitchMargin;               // 39
-constexpr double kPenX = kHalfL - kPenaltyAreaLength;         // 36
-constexpr double kPenY = kPenaltyAreaWidth / 2.0;             // 20.16
-constexpr double kGoalY = kGoalWidth / 2.0;                   // 7.01
+constexpr double kHalfL = kPitchLength / 2.0;          // 52.5
+constexpr double kHalfW = kPitchWidth / 2.0;           // 34
+constexpr double kOutX = kHalfL + kPitchMargin;        // 57.5
+constexpr double kOutY = kHalfW + kPitchMargin;        // 39
+constexpr double kPenX = kHalfL - kPenaltyAreaLength;  // 36
+constexpr double kPenY = kPenaltyAreaWidth / 2.0;      // 20.16
+constexpr double kGoalY = kGoalWidth / 2.0;            // 7.01
 
 constexpr std::array<Landmark, kLandmarkCount> kTable = {{
     {"f c", {0.0, 0.0}, false},
@@ -82,7 +82,9 @@ constexpr std::array<std::uint64_t, kLandmarkCount> kKeys = make_keys();
 // An open-addressing hash of the keys (128 slots, linear probing), built at compile time.
 constexpr std::size_t kSlots = 128;
 constexpr std::uint8_t kEmpty = 0xff;
-constexpr std::size_t slot_of(std::uint64_t key) { return static_cast<std::size_t>((key * 0x9E3779B97F4A7C15ull) >> 57); }
+constexpr std::size_t slot_of(std::uint64_t key) {
+  return static_cast<std::size_t>((key * 0x9E3779B97F4A7C15ull) >> 57);
+}
 constexpr std::array<std::uint8_t, kSlots> make_slots() {
   std::array<std::uint8_t, kSlots> slots{};
   for (auto& s : slots) s = kEmpty;

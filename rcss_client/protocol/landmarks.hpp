@@ -14,12 +14,12 @@ namespace rcss::protocol {
 /// A landmark's identity: an index into landmarks(), the table of every flag and goal.
 using LandmarkId = std::uint8_t;
 
-inline constexpr double kPitchLength = 105.0;        ///< m, rcssserver PITCH_LENGTH
-inline constexpr double kPitchWidth = 68.0;          ///< m, rcssserver PITCH_WIDTH
-inline constexpr double kPitchMargin = 5.0;          ///< m, outer flags stand this far outside the lines
-inline constexpr double kPenaltyAreaLength = 16.5;   ///< m, rcssserver PENALTY_AREA_LENGTH
-inline constexpr double kPenaltyAreaWidth = 40.32;   ///< m, rcssserver PENALTY_AREA_WIDTH
-inline constexpr double kGoalWidth = 14.02;          ///< m, rcssserver goal_width default
+inline constexpr double kPitchLength = 105.0;       ///< m, rcssserver PITCH_LENGTH
+inline constexpr double kPitchWidth = 68.0;         ///< m, rcssserver PITCH_WIDTH
+inline constexpr double kPitchMargin = 5.0;         ///< m, outer flags stand this far outside the lines
+inline constexpr double kPenaltyAreaLength = 16.5;  ///< m, rcssserver PENALTY_AREA_LENGTH
+inline constexpr double kPenaltyAreaWidth = 40.32;  ///< m, rcssserver PENALTY_AREA_WIDTH
+inline constexpr double kGoalWidth = 14.02;         ///< m, rcssserver goal_width default
 
 /// A flag or goal: its name as in a see without parentheses ("f t r 10", "g l") and its position in metres.
 struct Landmark {
@@ -57,7 +57,8 @@ std::span<const FieldLine> field_lines();
 constexpr std::uint64_t landmark_key(std::string_view name) {
   if (name.empty() || name.size() > 8) return 0;
   std::uint64_t key = 0;
-  for (std::size_t i = 0; i < name.size(); ++i) key |= static_cast<std::uint64_t>(static_cast<unsigned char>(name[i])) << (8 * i);
+  for (std::size_t i = 0; i < name.size(); ++i)
+    key |= static_cast<std::uint64_t>(static_cast<unsigned char>(name[i])) << (8 * i);
   return key;
 }
 

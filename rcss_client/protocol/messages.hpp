@@ -45,13 +45,13 @@ struct PlayerParamMsg {
 /// One heterogeneous player type, (player_type (id N) ...).
 struct PlayerType {
   int id = 0;
-  double player_speed_max = 1.05;      ///< m/cycle
+  double player_speed_max = 1.05;  ///< m/cycle
   double stamina_inc_max = 45.0;
   double player_decay = 0.4;
   double inertia_moment = 5.0;
   double dash_power_rate = 0.006;
-  double player_size = 0.3;            ///< m
-  double kickable_margin = 0.7;        ///< m
+  double player_size = 0.3;      ///< m
+  double kickable_margin = 0.7;  ///< m
   double kick_rand = 0.1;
   double extra_stamina = 50.0;
   double effort_max = 1.0;
@@ -82,7 +82,7 @@ struct SenseBody {
   double head_angle_deg = 0.0;             ///< neck angle relative to the body
   int kick_count = 0, dash_count = 0, turn_count = 0, say_count = 0, turn_neck_count = 0;
   int catch_count = 0, move_count = 0, change_view_count = 0;
-  std::optional<int> change_focus_count;   ///< v19
+  std::optional<int> change_focus_count;  ///< v19
   struct Arm {
     int movable = 0, expires = 0;
     double target_dist = 0.0, target_dir_deg = 0.0;
@@ -129,7 +129,7 @@ struct SeenLine {
 
 /// (b) or (B).
 struct SeenBall {
-  bool behind = false;  ///< (B): close behind, no direction detail
+  bool behind = false;    ///< (B): close behind, no direction detail
   bool dir_only = false;  ///< low view quality: only the direction was sent, dist is 0
   double dist = 0.0;
   double dir_deg = 0.0;
@@ -139,9 +139,9 @@ struct SeenBall {
 
 /// (p "TEAM" UNUM goalie) dist dir [distchg dirchg [body head]] [pointdir] [t|k], or (p) / (P).
 struct SeenPlayer {
-  bool behind = false;    ///< (P)
-  std::string team;       ///< empty when the team is not given
-  int unum = 0;           ///< 0 when not given
+  bool behind = false;  ///< (P)
+  std::string team;     ///< empty when the team is not given
+  int unum = 0;         ///< 0 when not given
   bool goalie = false;
   bool dir_only = false;  ///< low view quality: only the direction was sent, dist is 0
   double dist = 0.0;
@@ -162,7 +162,16 @@ struct See {
 };
 
 /// Who a (hear ...) is from.
-enum class HearSender : std::uint8_t { kReferee, kSelf, kTeammate, kOpponent, kOnlineCoachLeft, kOnlineCoachRight, kCoach, kPlayer };
+enum class HearSender : std::uint8_t {
+  kReferee,
+  kSelf,
+  kTeammate,
+  kOpponent,
+  kOnlineCoachLeft,
+  kOnlineCoachRight,
+  kCoach,
+  kPlayer
+};
 
 /// (hear T referee play_on), (hear T 30 our 2 "msg"), (hear T self "msg"), the trainer's (hear referee T ...).
 struct Hear {
@@ -225,7 +234,7 @@ struct Score {
 };
 
 /// Any message from the server.
-using Message = std::variant<InitReply, CoachInitOk, ServerParamMsg, PlayerParamMsg, PlayerTypeMsg, SenseBody, See, Hear,
-                             Think, Ok, Error, Warning, SeeGlobal, ChangePlayerType, Score>;
+using Message = std::variant<InitReply, CoachInitOk, ServerParamMsg, PlayerParamMsg, PlayerTypeMsg, SenseBody, See,
+                             Hear, Think, Ok, Error, Warning, SeeGlobal, ChangePlayerType, Score>;
 
 }  // namespace rcss::protocol

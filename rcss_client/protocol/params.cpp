@@ -11,10 +11,14 @@ namespace {
 
 template <typename T>
 constexpr ParamType param_type_of() {
-  if constexpr (std::is_same_v<T, bool>) return ParamType::kBool;
-  else if constexpr (std::is_same_v<T, int>) return ParamType::kInt;
-  else if constexpr (std::is_same_v<T, double>) return ParamType::kDouble;
-  else return ParamType::kString;
+  if constexpr (std::is_same_v<T, bool>)
+    return ParamType::kBool;
+  else if constexpr (std::is_same_v<T, int>)
+    return ParamType::kInt;
+  else if constexpr (std::is_same_v<T, double>)
+    return ParamType::kDouble;
+  else
+    return ParamType::kString;
 }
 
 template <typename Params>
@@ -38,13 +42,17 @@ std::optional<SetParamError> set_in(Params& params, const ParamInfo<Params>* inf
       [&](auto member) -> std::optional<SetParamError> {
         using T = std::remove_reference_t<decltype(params.*member)>;
         if constexpr (std::is_same_v<T, std::string>) {
-          if (value.size() >= 2 && value.front() == '"' && value.back() == '"') value = value.substr(1, value.size() - 2);
+          if (value.size() >= 2 && value.front() == '"' && value.back() == '"')
+            value = value.substr(1, value.size() - 2);
           params.*member = std::string(value);
           return std::nullopt;
         } else if constexpr (std::is_same_v<T, bool>) {
-          if (value == "1" || value == "true" || value == "on") params.*member = true;
-          else if (value == "0" || value == "false" || value == "off") params.*member = false;
-          else return SetParamError::kBadValue;
+          if (value == "1" || value == "true" || value == "on")
+            params.*member = true;
+          else if (value == "0" || value == "false" || value == "off")
+            params.*member = false;
+          else
+            return SetParamError::kBadValue;
           return std::nullopt;
         } else {
           double v = 0;
@@ -67,10 +75,14 @@ std::string text_of(const Params& params, const ParamInfo<Params>& info) {
       [&](auto member) -> std::string {
         const auto& v = params.*member;
         using T = std::decay_t<decltype(v)>;
-        if constexpr (std::is_same_v<T, std::string>) return "\"" + v + "\"";
-        else if constexpr (std::is_same_v<T, bool>) return v ? "1" : "0";
-        else if constexpr (std::is_same_v<T, int>) return std::to_string(v);
-        else return format_number(v);
+        if constexpr (std::is_same_v<T, std::string>)
+          return "\"" + v + "\"";
+        else if constexpr (std::is_same_v<T, bool>)
+          return v ? "1" : "0";
+        else if constexpr (std::is_same_v<T, int>)
+          return std::to_string(v);
+        else
+          return format_number(v);
       },
       info.member);
 }
@@ -111,7 +123,11 @@ std::optional<SetParamError> set_param(PlayerParams& params, std::string_view na
   return set_in(params, find_player_param(name), value);
 }
 
-std::string param_text(const ServerParams& params, const ParamInfo<ServerParams>& info) { return text_of(params, info); }
-std::string param_text(const PlayerParams& params, const ParamInfo<PlayerParams>& info) { return text_of(params, info); }
+std::string param_text(const ServerParams& params, const ParamInfo<ServerParams>& info) {
+  return text_of(params, info);
+}
+std::string param_text(const PlayerParams& params, const ParamInfo<PlayerParams>& info) {
+  return text_of(params, info);
+}
 
 }  // namespace rcss::protocol

@@ -43,8 +43,9 @@ std::optional<DecodeError> SParser::parse(std::string_view text, SDocument& doc)
   doc.count_ = 0;
   doc.source_ = text;
   if (text.size() > kMaxMessageBytes)
-    return make_error(ErrorKind::kTooLong, text, kMaxMessageBytes,
-                      "message of " + std::to_string(text.size()) + " bytes, limit " + std::to_string(kMaxMessageBytes));
+    return make_error(
+        ErrorKind::kTooLong, text, kMaxMessageBytes,
+        "message of " + std::to_string(text.size()) + " bytes, limit " + std::to_string(kMaxMessageBytes));
   // Every node starts at its own byte, so the text's length plus the root bounds the count: written in place.
   const std::size_t n = text.size();
   if (doc.nodes_.size() < n + 1) doc.nodes_.resize(n + 1);
@@ -61,8 +62,10 @@ std::optional<DecodeError> SParser::parse(std::string_view text, SDocument& doc)
   auto append = [&](SNode::Kind kind, std::size_t at, std::string_view node_text) -> std::uint32_t {
     const std::uint32_t idx = count++;
     nodes[idx] = SNode{kind, static_cast<std::uint32_t>(at), node_text, SNode::kNone, SNode::kNone, 0};
-    if (last == SNode::kNone) nodes[parent].first_child = idx;
-    else nodes[last].next = idx;
+    if (last == SNode::kNone)
+      nodes[parent].first_child = idx;
+    else
+      nodes[last].next = idx;
     last = idx;
     ++nodes[parent].child_count;
     return idx;
@@ -79,7 +82,8 @@ std::optional<DecodeError> SParser::parse(std::string_view text, SDocument& doc)
     if (is_space(c)) {
       ++i;
     } else if (c == '(') {
-      if (depth + 1 > kMaxDepth) return fail(ErrorKind::kTooDeep, i, "nesting deeper than " + std::to_string(kMaxDepth));
+      if (depth + 1 > kMaxDepth)
+        return fail(ErrorKind::kTooDeep, i, "nesting deeper than " + std::to_string(kMaxDepth));
       const auto idx = append(SNode::Kind::kList, i, {});
       open_stack[static_cast<std::size_t>(depth)] = parent;
       last_stack[static_cast<std::size_t>(depth)] = last;
@@ -123,14 +127,16 @@ namespace {
 /// Exact fast path for plain decimals ("-12.34", "0", "130600"): at most 15 digits and no exponent, so the digits
 /// form an exact integer and one division by an exact power of ten rounds correctly, as from_chars would.
 bool fast_decimal(std::string_view t, double& out) {
-  static constexpr double kPow10[] = {1e0, 1e1, 1e2, 1e3, 1e4, 1e5, 1e6, 1e7, 1e8, 1e9, 1e10, 1e11, 1e12, 1e13, 1e14, 1e15};
+  static constexpr double kPow10[] = {1e0, 1e1, 1e2,  1e3,  1e4,  1e5,  1e6,  1e7,
+                                      1e8, 1e9, 1e10, 1e11, 1e12, 1e13, 1e14, 1e15};
   const char* p = t.data();
   const char* const end = p + t.size();
   const bool negative = *p == '-';
   if (negative) ++p;
   std::uint64_t mantissa = 0;
   const char* const int_begin = p;
-  while (p != end && static_cast<unsigned char>(*p - '0') < 10) mantissa = mantissa * 10 + static_cast<std::uint64_t>(*p++ - '0');
+  while (p != end && static_cast<unsigned char>(*p - '0') < 10)
+    mantissa = mantissa * 10 + static_cast<std::uint64_t>(*p++ - '0');
   const auto int_digits = p - int_begin;
   std::ptrdiff_t frac_digits = 0;
   if (p != end && *p == '.') {

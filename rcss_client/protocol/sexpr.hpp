@@ -12,7 +12,7 @@
 namespace rcss::protocol {
 
 inline constexpr std::size_t kMaxMessageBytes = 32 * 1024;  ///< longer messages are refused
-inline constexpr int kMaxDepth = 32;                         ///< deeper nesting is refused
+inline constexpr int kMaxDepth = 32;                        ///< deeper nesting is refused
 
 /// One node of a parsed expression: a list, a bare atom or a double-quoted string.
 struct SNode {
@@ -20,11 +20,11 @@ struct SNode {
   static constexpr std::uint32_t kNone = 0xffffffffu;
 
   Kind kind = Kind::kList;
-  std::uint32_t offset = 0;          ///< byte offset of the node in the source
-  std::string_view text;             ///< atom text, string contents (no quotes), or the whole list with parens
-  std::uint32_t first_child = kNone; ///< lists only
-  std::uint32_t next = kNone;        ///< next sibling
-  std::uint32_t child_count = 0;     ///< lists only
+  std::uint32_t offset = 0;           ///< byte offset of the node in the source
+  std::string_view text;              ///< atom text, string contents (no quotes), or the whole list with parens
+  std::uint32_t first_child = kNone;  ///< lists only
+  std::uint32_t next = kNone;         ///< next sibling
+  std::uint32_t child_count = 0;      ///< lists only
 
   bool is_list() const { return kind == Kind::kList; }
   bool is_atom() const { return kind == Kind::kAtom; }

@@ -18,8 +18,10 @@ void write_command(const Command& c, protocol::CommandWriter& w) {
       [&](const auto& m) {
         using T = std::decay_t<decltype(m)>;
         if constexpr (std::is_same_v<T, cmd::Dash>) {
-          if (m.dir_deg != 0.0) w.dash(m.power, m.dir_deg);
-          else w.dash(m.power);
+          if (m.dir_deg != 0.0)
+            w.dash(m.power, m.dir_deg);
+          else
+            w.dash(m.power);
         } else if constexpr (std::is_same_v<T, cmd::Turn>) {
           w.turn(m.moment_deg);
         } else if constexpr (std::is_same_v<T, cmd::TurnNeck>) {
@@ -37,11 +39,15 @@ void write_command(const Command& c, protocol::CommandWriter& w) {
         } else if constexpr (std::is_same_v<T, cmd::Tackle>) {
           w.tackle(m.power_or_dir);
         } else if constexpr (std::is_same_v<T, cmd::PointTo>) {
-          if (m.off) w.pointto_off();
-          else w.pointto(m.dist, m.dir_deg);
+          if (m.off)
+            w.pointto_off();
+          else
+            w.pointto(m.dist, m.dir_deg);
         } else if constexpr (std::is_same_v<T, cmd::AttentionTo>) {
-          if (m.off) w.attentionto_off();
-          else w.attentionto(m.our ? protocol::TeamRef::kOur : protocol::TeamRef::kOpp, m.unum);
+          if (m.off)
+            w.attentionto_off();
+          else
+            w.attentionto(m.our ? protocol::TeamRef::kOur : protocol::TeamRef::kOpp, m.unum);
         } else if constexpr (std::is_same_v<T, cmd::Done>) {
           w.done();
         } else if constexpr (std::is_same_v<T, cmd::Bye>) {
@@ -64,11 +70,16 @@ std::string commands_text(const Commands& cs) {
 }
 
 void note_sent(WorldModel& wm, const Command& c) {
-  if (const auto* d = std::get_if<cmd::Dash>(&c)) wm.on_dash(d->power, d->dir_deg);
-  else if (const auto* t = std::get_if<cmd::Turn>(&c)) wm.on_turn(t->moment_deg);
-  else if (const auto* n = std::get_if<cmd::TurnNeck>(&c)) wm.on_turn_neck(n->moment_deg);
-  else if (const auto* k = std::get_if<cmd::Kick>(&c)) wm.on_kick(k->power, k->dir_deg);
-  else if (const auto* m = std::get_if<cmd::Move>(&c)) wm.on_move(m->pos);
+  if (const auto* d = std::get_if<cmd::Dash>(&c))
+    wm.on_dash(d->power, d->dir_deg);
+  else if (const auto* t = std::get_if<cmd::Turn>(&c))
+    wm.on_turn(t->moment_deg);
+  else if (const auto* n = std::get_if<cmd::TurnNeck>(&c))
+    wm.on_turn_neck(n->moment_deg);
+  else if (const auto* k = std::get_if<cmd::Kick>(&c))
+    wm.on_kick(k->power, k->dir_deg);
+  else if (const auto* m = std::get_if<cmd::Move>(&c))
+    wm.on_move(m->pos);
 }
 
 }  // namespace rcss::client

@@ -55,7 +55,8 @@ BodyCommand hold_ball(const WorldModel& wm, std::span<const Vec2> opponents, Vec
     const PlayerState* seen = nullptr;
     for (const auto* p : wm.opponents())
       if (p->body_known && (seen == nullptr || p->pos.dist(*closest) < seen->pos.dist(*closest))) seen = p;
-    if (seen != nullptr && seen->pos.dist(*closest) < 0.5) side = normalize_deg(seen->body_deg - away) > 0.0 ? -45.0 : 45.0;
+    if (seen != nullptr && seen->pos.dist(*closest) < 0.5)
+      side = normalize_deg(seen->body_deg - away) > 0.0 ? -45.0 : 45.0;
     dir = normalize_deg(away + side);
     if (box_half_m.x > 0.0 && box_half_m.y > 0.0) {
       // Distance to the box's edge of a hold point; near the edge take the other side (or straight away).

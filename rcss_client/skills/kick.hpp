@@ -11,7 +11,8 @@ namespace rcss::client::skills {
 /// Default hold distance (m): player_size + ball_size + 0.7 x kickable_margin of the default player type.
 inline constexpr double kHoldDist_m = 0.3 + 0.085 + 0.7 * 0.7;
 
-/// A kick giving the ball velocity `vel` (m/cycle) after the kick, at most maxpower; `reached` tells if it was possible.
+/// A kick giving the ball velocity `vel` (m/cycle) after the kick, at most maxpower; `reached` tells if it was
+/// possible.
 BodyCommand kick_to_velocity(const WorldModel& wm, Vec2 vel, bool* reached = nullptr);
 /// The kick toward `target` (m) that makes the ball arrive with `end_speed` m/cycle (ball_decay path); `reached`
 /// false when one kick cannot give that velocity (the kick then gives what it can, and more kicks are needed).

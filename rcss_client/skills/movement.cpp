@@ -48,12 +48,13 @@ BodyCommand go_to_point(const WorldModel& wm, Vec2 target, double stop_within_m,
   // rcssserver 15 dashes backwards at full rate (min_dash_power -100): back up to points close behind.
   const double back_angle = normalize_deg(angle - 180.0);
   // Only when no turn is needed, so the choice does not flip between cycles.
-  const bool backwards = sp.min_dash_power < 0.0 && dist < back_up_within_m && std::fabs(back_angle) <= turn_threshold_deg;
+  const bool backwards =
+      sp.min_dash_power < 0.0 && dist < back_up_within_m && std::fabs(back_angle) <= turn_threshold_deg;
   const double steer = backwards ? back_angle : angle;
   if (std::fabs(steer) > turn_threshold_deg) {
     // A big turn at speed hardly turns (moment / (1 + inertia x speed)): brake first when dashing backwards is allowed.
-    const double turned = physics::turn_actual_deg(sp, wm.self_type(), physics::turn_moment_for(sp, wm.self_type(), steer, self_speed(wm)),
-                                                   self_speed(wm));
+    const double turned = physics::turn_actual_deg(
+        sp, wm.self_type(), physics::turn_moment_for(sp, wm.self_type(), steer, self_speed(wm)), self_speed(wm));
     const Vec2 fwd = Vec2::polar_deg(1.0, self.body_deg);
     const double vel_fwd = self.vel.x * fwd.x + self.vel.y * fwd.y;
     if (sp.min_dash_power < 0.0 && std::fabs(turned) < 0.5 * std::fabs(steer) && std::fabs(vel_fwd) > kBrakeSpeed) {
@@ -180,7 +181,8 @@ BodyCommand charge_at(const WorldModel& wm, Vec2 target) {
 double neck_toward(const WorldModel& wm, Vec2 target) {
   const auto& sp = wm.server_params();
   const auto& self = wm.self();
-  const double want = std::clamp(normalize_deg((target - self.pos).dir_deg() - self.body_deg), sp.minneckang, sp.maxneckang);
+  const double want =
+      std::clamp(normalize_deg((target - self.pos).dir_deg() - self.body_deg), sp.minneckang, sp.maxneckang);
   return want - self.neck_deg;
 }
 

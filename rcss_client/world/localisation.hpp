@@ -11,10 +11,10 @@ namespace rcss::client {
 
 /// The result of localising from one see.
 struct Localisation {
-  protocol::Vec2 pos;       ///< m, field frame
-  double head_deg = 0.0;    ///< head (view) direction, field frame
-  double pos_var = 0.0;     ///< estimated variance of each coordinate, m^2
-  int landmarks_used = 0;   ///< identified flags and goals that went into the position
+  protocol::Vec2 pos;           ///< m, field frame
+  double head_deg = 0.0;        ///< head (view) direction, field frame
+  double pos_var = 0.0;         ///< estimated variance of each coordinate, m^2
+  int landmarks_used = 0;       ///< identified flags and goals that went into the position
   bool head_from_line = false;  ///< false when no line was seen and the head hint was used
 };
 

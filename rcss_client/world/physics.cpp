@@ -25,7 +25,8 @@ double dash_dir_rate(const ServerParams& sp, double dir_deg) {
   return std::clamp(rate, 0.0, 1.0);
 }
 
-Vec2 dash_accel(const ServerParams& sp, const PlayerType& t, double power, double dir_deg, double body_deg, double effort) {
+Vec2 dash_accel(const ServerParams& sp, const PlayerType& t, double power, double dir_deg, double body_deg,
+                double effort) {
   power = clamp_dash_power(sp, power);
   double dir = normalize_dash_dir(sp, dir_deg);
   const bool back = power < 0.0;
@@ -72,7 +73,9 @@ Vec2 kick_accel(const ServerParams& sp, const PlayerType& t, Vec2 player_pos, do
   return accel;
 }
 
-double kickable_distance(const ServerParams& sp, const PlayerType& t) { return t.player_size + t.kickable_margin + sp.ball_size; }
+double kickable_distance(const ServerParams& sp, const PlayerType& t) {
+  return t.player_size + t.kickable_margin + sp.ball_size;
+}
 
 void step_object(Vec2& pos, Vec2& vel, Vec2 accel, double accel_max, double speed_max, double decay) {
   if (accel.norm() > accel_max) accel = accel * (accel_max / accel.norm());
@@ -92,7 +95,8 @@ BallShot ball_first_speed_for(double dist, double end_speed, double decay, doubl
   BallShot shot{v0, 0};
   if (dist <= 0.0) return shot;
   const double ratio = 1.0 - dist * (1.0 - decay) / v0;  // d^n
-  shot.cycles = ratio <= 0.0 ? 1000 : std::max(1, static_cast<int>(std::ceil(std::log(ratio) / std::log(decay) - 1e-9)));
+  shot.cycles =
+      ratio <= 0.0 ? 1000 : std::max(1, static_cast<int>(std::ceil(std::log(ratio) / std::log(decay) - 1e-9)));
   return shot;
 }
 

@@ -1,4 +1,5 @@
-// rcssserver's command effects as pure functions (dash, turn, kick, movement step), shared by the world model and skills.
+// rcssserver's command effects as pure functions (dash, turn, kick, movement step), shared by the world model and
+// skills.
 #pragma once
 
 #include "rcss_client/protocol/geometry.hpp"
@@ -19,7 +20,8 @@ double normalize_dash_dir(const ServerParams& sp, double dir_deg);
 double dash_dir_rate(const ServerParams& sp, double dir_deg);
 /// Acceleration (m/cycle^2) of a dash of `power` at `dir_deg` from the body at `body_deg`, with the given effort.
 /// Ignores the stamina limit (a tired player's power is lower: pass the power it can afford).
-Vec2 dash_accel(const ServerParams& sp, const PlayerType& t, double power, double dir_deg, double body_deg, double effort);
+Vec2 dash_accel(const ServerParams& sp, const PlayerType& t, double power, double dir_deg, double body_deg,
+                double effort);
 /// Body rotation (deg) of (turn moment) at speed `speed` m/cycle: moment / (1 + inertia_moment * speed).
 double turn_actual_deg(const ServerParams& sp, const PlayerType& t, double moment_deg, double speed);
 /// The moment needed to rotate by `angle_deg` at speed `speed`, clamped to [minmoment, maxmoment].
@@ -39,7 +41,8 @@ Vec2 kick_accel(const ServerParams& sp, const PlayerType& t, Vec2 player_pos, do
 /// Kickable distance (player_size + kickable_margin + ball_size) of a type, m.
 double kickable_distance(const ServerParams& sp, const PlayerType& t);
 
-/// One rcssserver movement step of an object: vel += accel (capped at accel_max), speed capped, pos += vel, vel *= decay.
+/// One rcssserver movement step of an object: vel += accel (capped at accel_max), speed capped, pos += vel, vel *=
+/// decay.
 void step_object(Vec2& pos, Vec2& vel, Vec2 accel, double accel_max, double speed_max, double decay);
 
 /// Distance a ball with initial speed v0 covers in n cycles with decay d: v0 (1 - d^n) / (1 - d).

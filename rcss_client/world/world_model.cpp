@@ -118,9 +118,12 @@ void WorldModel::predict_step(const protocol::SenseBody* body) {
 
   // Self: turn or dash (one body command per cycle), then the step.
   const double speed_before = self_.vel.norm();
-  if (did_turn) self_.body_deg = normalize_deg(self_.body_deg + physics::turn_actual_deg(server_, t, pending_.turn_moment_deg, speed_before));
+  if (did_turn)
+    self_.body_deg =
+        normalize_deg(self_.body_deg + physics::turn_actual_deg(server_, t, pending_.turn_moment_deg, speed_before));
   Vec2 accel;
-  if (did_dash) accel = physics::dash_accel(server_, t, pending_.dash_power, pending_.dash_dir_deg, self_.body_deg, self_.effort);
+  if (did_dash)
+    accel = physics::dash_accel(server_, t, pending_.dash_power, pending_.dash_dir_deg, self_.body_deg, self_.effort);
   if (did_move) {
     self_.pos = self_.side == Side::kRight ? -pending_.move_to : pending_.move_to;
     self_.vel = {};
@@ -188,15 +191,18 @@ BallState WorldModel::predicted_ball() const {
 Vec2 WorldModel::predicted_self_pos() const {
   const auto& t = self_type();
   Vec2 accel;
-  if (pending_.dash) accel = physics::dash_accel(server_, t, pending_.dash_power, pending_.dash_dir_deg, self_.body_deg, self_.effort);
+  if (pending_.dash)
+    accel = physics::dash_accel(server_, t, pending_.dash_power, pending_.dash_dir_deg, self_.body_deg, self_.effort);
   Vec2 pos = self_.pos, vel = self_.vel;
   physics::step_object(pos, vel, accel, server_.player_accel_max, t.player_speed_max, t.player_decay);
   return pos;
 }
 
 void WorldModel::on_sense_body(const protocol::SenseBody& body) {
-  if (cycle_ > 0) predict_step(&body);
-  else counters_ = {body.kick_count, body.dash_count, body.turn_count, body.move_count, body.turn_neck_count};
+  if (cycle_ > 0)
+    predict_step(&body);
+  else
+    counters_ = {body.kick_count, body.dash_count, body.turn_count, body.move_count, body.turn_neck_count};
   ++cycle_;
   time_ = body.time;
   seen_this_cycle_ = false;
@@ -439,14 +445,22 @@ void WorldModel::on_message(const protocol::Message& message) {
   std::visit(
       [&](const auto& m) {
         using T = std::decay_t<decltype(m)>;
-        if constexpr (std::is_same_v<T, protocol::InitReply>) on_init(m);
-        else if constexpr (std::is_same_v<T, protocol::ServerParamMsg>) on_server_params(m.params);
-        else if constexpr (std::is_same_v<T, protocol::PlayerParamMsg>) on_player_params(m.params);
-        else if constexpr (std::is_same_v<T, protocol::PlayerTypeMsg>) on_player_type(m.type);
-        else if constexpr (std::is_same_v<T, protocol::ChangePlayerType>) on_change_player_type(m);
-        else if constexpr (std::is_same_v<T, protocol::SenseBody>) on_sense_body(m);
-        else if constexpr (std::is_same_v<T, protocol::See>) on_see(m);
-        else if constexpr (std::is_same_v<T, protocol::Hear>) on_hear(m);
+        if constexpr (std::is_same_v<T, protocol::InitReply>)
+          on_init(m);
+        else if constexpr (std::is_same_v<T, protocol::ServerParamMsg>)
+          on_server_params(m.params);
+        else if constexpr (std::is_same_v<T, protocol::PlayerParamMsg>)
+          on_player_params(m.params);
+        else if constexpr (std::is_same_v<T, protocol::PlayerTypeMsg>)
+          on_player_type(m.type);
+        else if constexpr (std::is_same_v<T, protocol::ChangePlayerType>)
+          on_change_player_type(m);
+        else if constexpr (std::is_same_v<T, protocol::SenseBody>)
+          on_sense_body(m);
+        else if constexpr (std::is_same_v<T, protocol::See>)
+          on_see(m);
+        else if constexpr (std::is_same_v<T, protocol::Hear>)
+          on_hear(m);
       },
       message);
 }
@@ -467,7 +481,9 @@ Vec2 WorldModel::self_pos_after(int n) const {
 
 double WorldModel::kickable_distance() const { return kickable_distance(self_type()); }
 
-double WorldModel::kickable_distance(const protocol::PlayerType& t) const { return physics::kickable_distance(server_, t); }
+double WorldModel::kickable_distance(const protocol::PlayerType& t) const {
+  return physics::kickable_distance(server_, t);
+}
 
 bool WorldModel::ball_kickable() const { return ball_.known() && ball_.pos.dist(self_.pos) <= kickable_distance(); }
 

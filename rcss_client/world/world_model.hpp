@@ -21,28 +21,28 @@ inline constexpr int kMaxUnum = 11;  ///< players per side
 
 /// What the agent knows about itself. Angles in degrees in the field frame (rcssserver's: x right, y down).
 struct SelfState {
-  Side side = Side::kNeutral;  ///< from the init reply
-  int unum = 0;                ///< from the init reply
-  int type_id = 0;             ///< heterogeneous player type in force
-  Vec2 pos;                    ///< m
-  Vec2 vel;                    ///< m/cycle, after this cycle's decay (what sense_body reports)
-  double body_deg = 0.0;       ///< body direction, field frame
-  double neck_deg = 0.0;       ///< neck angle relative to the body (sense_body head_angle)
-  double stamina = 8000.0;     ///< stamina points
-  double effort = 1.0;         ///< dash effort in [effort_min, effort_max]
+  Side side = Side::kNeutral;          ///< from the init reply
+  int unum = 0;                        ///< from the init reply
+  int type_id = 0;                     ///< heterogeneous player type in force
+  Vec2 pos;                            ///< m
+  Vec2 vel;                            ///< m/cycle, after this cycle's decay (what sense_body reports)
+  double body_deg = 0.0;               ///< body direction, field frame
+  double neck_deg = 0.0;               ///< neck angle relative to the body (sense_body head_angle)
+  double stamina = 8000.0;             ///< stamina points
+  double effort = 1.0;                 ///< dash effort in [effort_min, effort_max]
   double stamina_capacity = 130600.0;  ///< v13+ capacity
-  double pos_conf = 0.0;       ///< 1 just after a localisation from landmarks, decays while predicting
-  int last_localised_time = -1;  ///< game time of the last localisation
+  double pos_conf = 0.0;               ///< 1 just after a localisation from landmarks, decays while predicting
+  int last_localised_time = -1;        ///< game time of the last localisation
   /// Head (view) direction in the field frame, degrees.
   double head_deg() const { return protocol::normalize_deg(body_deg + neck_deg); }
 };
 
 /// The ball as believed.
 struct BallState {
-  Vec2 pos;               ///< m
-  Vec2 vel;               ///< m/cycle (after decay)
-  double pos_conf = 0.0;  ///< 1 when seen this cycle, decays while unseen; 0 when never seen
-  double vel_conf = 0.0;  ///< 1 when the velocity came from distchg/dirchg this cycle
+  Vec2 pos;                  ///< m
+  Vec2 vel;                  ///< m/cycle (after decay)
+  double pos_conf = 0.0;     ///< 1 when seen this cycle, decays while unseen; 0 when never seen
+  double vel_conf = 0.0;     ///< 1 when the velocity came from distchg/dirchg this cycle
   int last_seen_time = -1;   ///< game time of the last see that showed it
   int last_seen_cycle = -1;  ///< cycle count (see WorldModel::cycle()) of that see
   /// True once the ball has been seen at all.
@@ -52,12 +52,12 @@ struct BallState {
 /// Another player as believed.
 struct PlayerState {
   Side side = Side::kNeutral;
-  int unum = 0;             ///< 1..11
+  int unum = 0;  ///< 1..11
   bool goalie = false;
-  Vec2 pos;                 ///< m
-  Vec2 vel;                 ///< m/cycle; zero unless seen with distchg/dirchg or differenced
-  double body_deg = 0.0;    ///< body direction, field frame (valid when body_known)
-  double neck_deg = 0.0;    ///< head direction relative to the body (valid when body_known)
+  Vec2 pos;               ///< m
+  Vec2 vel;               ///< m/cycle; zero unless seen with distchg/dirchg or differenced
+  double body_deg = 0.0;  ///< body direction, field frame (valid when body_known)
+  double neck_deg = 0.0;  ///< head direction relative to the body (valid when body_known)
   bool body_known = false;
   double conf = 0.0;        ///< 1 when seen this cycle, decays while unseen; 0: no information
   int last_seen_time = -1;  ///< game time of the last sighting
@@ -69,22 +69,22 @@ struct PlayerState {
 /// What a teammate reported of the ball and itself, heard in this cycle (said in the previous one). The ball is the
 /// speaker's prediction for this cycle, its own kick included.
 struct TeammateReport {
-  int unum = 0;              ///< the speaker's number
-  Vec2 ball_pos;             ///< m, predicted for the cycle the report is heard in
-  Vec2 ball_vel;             ///< m/cycle, likewise
-  int ball_age = 0;          ///< cycles between the speaker's last sighting of the ball and its say (0: seen then)
+  int unum = 0;                 ///< the speaker's number
+  Vec2 ball_pos;                ///< m, predicted for the cycle the report is heard in
+  Vec2 ball_vel;                ///< m/cycle, likewise
+  int ball_age = 0;             ///< cycles between the speaker's last sighting of the ball and its say (0: seen then)
   bool speaker_kicked = false;  ///< the speaker kicked in the cycle it spoke: the prediction includes that kick
-  Vec2 speaker_pos;          ///< m, the speaker's own predicted position
+  Vec2 speaker_pos;             ///< m, the speaker's own predicted position
 };
 
 /// Tuning of the model (not server parameters).
 struct WorldModelOptions {
-  double conf_decay = 0.95;          ///< confidence kept per cycle while unseen
-  double forget_below = 0.05;        ///< confidence under which an unseen player is forgotten (conf set to 0)
-  double match_gate_m = 5.0;         ///< an anonymous sighting updates the nearest tracked player within this (plus its drift)
-  double report_near_m = 3.0;        ///< a teammate's report of a ball nearer than this is not taken
-  int report_stale_cycles = 3;       ///< own ball information older than this is replaced by any report
-  double report_vel_change = 0.3;    ///< m/cycle: a newer report whose ball velocity differs this much is taken
+  double conf_decay = 0.95;    ///< confidence kept per cycle while unseen
+  double forget_below = 0.05;  ///< confidence under which an unseen player is forgotten (conf set to 0)
+  double match_gate_m = 5.0;  ///< an anonymous sighting updates the nearest tracked player within this (plus its drift)
+  double report_near_m = 3.0;      ///< a teammate's report of a ball nearer than this is not taken
+  int report_stale_cycles = 3;     ///< own ball information older than this is replaced by any report
+  double report_vel_change = 0.3;  ///< m/cycle: a newer report whose ball velocity differs this much is taken
 };
 
 /// The world model. Feed it in arrival order: on_sense_body (predicts one step from the commands sent),
@@ -143,8 +143,8 @@ class WorldModel {
   const std::vector<Vec2>& anonymous_players() const { return anonymous_; }
   Side opponent_side() const { return self_.side == Side::kRight ? Side::kLeft : Side::kRight; }
 
-  int time() const { return time_; }                ///< game time of the last sense_body or see (cycles)
-  int cycle() const { return cycle_; }              ///< sense_bodies received (advances even while game time stands)
+  int time() const { return time_; }    ///< game time of the last sense_body or see (cycles)
+  int cycle() const { return cycle_; }  ///< sense_bodies received (advances even while game time stands)
   const std::string& play_mode() const { return play_mode_; }  ///< last referee play mode ("play_on", ...)
   const std::string& team_name() const { return team_name_; }
   const std::string& opponent_team_name() const { return opponent_team_; }

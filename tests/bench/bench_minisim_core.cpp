@@ -30,9 +30,12 @@ void script(const WorldState& w, std::vector<PlayerCommands>& cmds, int cycle) {
     c.clear();
     const Vec2 to_ball = w.ball.pos - p.pos;
     const double rel = rcss::protocol::normalize_deg(to_ball.dir_deg() - p.body_deg);
-    if (p.side == Side::kLeft && to_ball.norm() < 1.0) c.emplace_back(cmd::Kick{60.0, 120.0 * p.unum});
-    else if (std::fabs(rel) > 20.0) c.emplace_back(cmd::Turn{rel});
-    else c.emplace_back(cmd::Dash{p.side == Side::kLeft ? 40.0 : 100.0, 0.0});
+    if (p.side == Side::kLeft && to_ball.norm() < 1.0)
+      c.emplace_back(cmd::Kick{60.0, 120.0 * p.unum});
+    else if (std::fabs(rel) > 20.0)
+      c.emplace_back(cmd::Turn{rel});
+    else
+      c.emplace_back(cmd::Dash{p.side == Side::kLeft ? 40.0 : 100.0, 0.0});
     c.emplace_back(cmd::TurnNeck{cycle % 2 ? 10.0 : -10.0});
     char msg[8];
     std::snprintf(msg, sizeof msg, "b%d", cycle % 100);
@@ -68,7 +71,8 @@ void BM_KeepawayStepWithSensors(benchmark::State& state) {
   }
   state.SetItemsProcessed(state.iterations());
   state.counters["episodes"] = static_cast<double>(sim.episodes_ended());
-  state.counters["steps_per_s"] = benchmark::Counter(static_cast<double>(state.iterations()), benchmark::Counter::kIsRate);
+  state.counters["steps_per_s"] =
+      benchmark::Counter(static_cast<double>(state.iterations()), benchmark::Counter::kIsRate);
 }
 BENCHMARK(BM_KeepawayStepWithSensors)->ArgName("visible_angle")->Arg(360)->Arg(90);
 
@@ -85,7 +89,8 @@ void BM_KeepawayStepOnly(benchmark::State& state) {
     script(sim.state(), cmds, cycle++);
     benchmark::DoNotOptimize(sim.step(cmds));
   }
-  state.counters["steps_per_s"] = benchmark::Counter(static_cast<double>(state.iterations()), benchmark::Counter::kIsRate);
+  state.counters["steps_per_s"] =
+      benchmark::Counter(static_cast<double>(state.iterations()), benchmark::Counter::kIsRate);
 }
 BENCHMARK(BM_KeepawayStepOnly);
 

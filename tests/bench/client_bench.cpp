@@ -15,7 +15,8 @@ namespace {
 
 using namespace rcss;
 
-const std::string kProxy = std::string(KA_TEST_DATA_DIR) + "/transcripts/rcssserver15/ground_truth_ut/ut_keeper1_proxy.txt";
+const std::string kProxy =
+    std::string(KA_TEST_DATA_DIR) + "/transcripts/rcssserver15/ground_truth_ut/ut_keeper1_proxy.txt";
 
 /// The server lines of the classic players' game, from the start up to (and including) the first see of cycle `t`.
 struct Game {

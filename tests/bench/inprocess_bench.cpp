@@ -3,9 +3,9 @@
 #include <benchmark/benchmark.h>
 #include <spdlog/sinks/null_sink.h>
 
+#include <unistd.h>
 #include <filesystem>
 #include <random>
-#include <unistd.h>
 
 #include "trainer/inprocess/in_process_evaluator.hpp"
 #include "trainer/inprocess/in_process_match.hpp"
@@ -41,9 +41,10 @@ Genome bench_genome(const GenomeLayout& layout) {
 
 void report(benchmark::State& state, double episodes) {
   state.counters["episodes_per_s"] = benchmark::Counter(episodes, benchmark::Counter::kIsRate);
-  state.counters["s_per_episode"] = benchmark::Counter(episodes, benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
-  state.counters["thesis_run_h"] =
-      benchmark::Counter(episodes * 3600.0 / kThesisEpisodes, benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
+  state.counters["s_per_episode"] =
+      benchmark::Counter(episodes, benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
+  state.counters["thesis_run_h"] = benchmark::Counter(episodes * 3600.0 / kThesisEpisodes,
+                                                      benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
 }
 
 // Episodes/s of InProcessEvaluator with `jobs` threads: a batch of 2 x jobs evaluations of 10 episodes each.

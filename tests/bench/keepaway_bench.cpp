@@ -56,7 +56,8 @@ void BM_AgentCycle(benchmark::State& state) {
     }
     benchmark::DoNotOptimize(out.data());
   }
-  state.counters["datagrams/cycle"] = benchmark::Counter(static_cast<double>(datagrams) / static_cast<double>(state.iterations()));
+  state.counters["datagrams/cycle"] =
+      benchmark::Counter(static_cast<double>(datagrams) / static_cast<double>(state.iterations()));
   state.counters["decode_errors"] = static_cast<double>(agent.stats().decode_errors);
   state.SetItemsProcessed(state.iterations());
 }

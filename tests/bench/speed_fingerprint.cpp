@@ -18,7 +18,10 @@ struct Fnv {
     for (std::size_t i = 0; i < n; ++i) h = (h ^ b[i]) * 1099511628211ULL;
   }
   void d(double x) { bytes(&x, sizeof x); }
-  void v(rcss::protocol::Vec2 p) { d(p.x); d(p.y); }
+  void v(rcss::protocol::Vec2 p) {
+    d(p.x);
+    d(p.y);
+  }
 };
 
 /// Counts the "recv ..." and "send ..." trace lines of the agents: datagrams and payload bytes.
@@ -29,8 +32,10 @@ class ByteCounter final : public spdlog::sinks::base_sink<spdlog::details::null_
  protected:
   void sink_it_(const spdlog::details::log_msg& msg) override {
     const std::string_view t(msg.payload.data(), msg.payload.size());
-    if (t.starts_with("recv ")) ++recv_n, recv_bytes += static_cast<long>(t.size() - 5);
-    else if (t.starts_with("send ")) ++send_n, send_bytes += static_cast<long>(t.size() - 5);
+    if (t.starts_with("recv "))
+      ++recv_n, recv_bytes += static_cast<long>(t.size() - 5);
+    else if (t.starts_with("send "))
+      ++send_n, send_bytes += static_cast<long>(t.size() - 5);
   }
   void flush_() override {}
 };
@@ -39,10 +44,11 @@ class ByteCounter final : public spdlog::sinks::base_sink<spdlog::details::null_
 
 int main(int argc, char** argv) {
   if (argc > 1 && (std::strcmp(argv[1], "--help") == 0 || std::strcmp(argv[1], "-h") == 0)) {
-    std::printf("usage: speed_fingerprint [SEED=42] [TURNS=3000] [bytes]\n"
-                "  plays a fixed-seed in-process 3v2 match for TURNS lockstep turns and prints its .kwy lines and a hash\n"
-                "  of the server state and every agent's beliefs after each turn (compare two builds' outputs with cmp);\n"
-                "  with 'bytes', prints the datagrams and bytes the agents receive and send per cycle instead.\n");
+    std::printf(
+        "usage: speed_fingerprint [SEED=42] [TURNS=3000] [bytes]\n"
+        "  plays a fixed-seed in-process 3v2 match for TURNS lockstep turns and prints its .kwy lines and a hash\n"
+        "  of the server state and every agent's beliefs after each turn (compare two builds' outputs with cmp);\n"
+        "  with 'bytes', prints the datagrams and bytes the agents receive and send per cycle instead.\n");
     return 0;
   }
   const std::uint64_t seed = argc > 1 ? std::strtoull(argv[1], nullptr, 10) : 42;
@@ -63,13 +69,23 @@ int main(int argc, char** argv) {
     f.bytes(&s, sizeof s);
     for (int i = 0; i < m.agent_count(); ++i) {
       const auto& w = m.agent(i).world();
-      f.v(w.self().pos); f.v(w.self().vel); f.d(w.self().body_deg); f.d(w.self().neck_deg); f.d(w.self().pos_conf);
+      f.v(w.self().pos);
+      f.v(w.self().vel);
+      f.d(w.self().body_deg);
+      f.d(w.self().neck_deg);
+      f.d(w.self().pos_conf);
       f.d(w.self().stamina);
-      f.v(w.ball().pos); f.v(w.ball().vel); f.d(w.ball().pos_conf); f.d(w.ball().vel_conf);
+      f.v(w.ball().pos);
+      f.v(w.ball().vel);
+      f.d(w.ball().pos_conf);
+      f.d(w.ball().vel_conf);
       for (auto side : {rcss::protocol::Side::kLeft, rcss::protocol::Side::kRight}) {
         for (int u = 1; u <= 11; ++u) {
           const auto& p = w.player(side, u);
-          f.v(p.pos); f.v(p.vel); f.d(p.conf); f.d(p.body_deg);
+          f.v(p.pos);
+          f.v(p.vel);
+          f.d(p.conf);
+          f.d(p.body_deg);
         }
       }
       const auto& st = m.agent(i).stats();

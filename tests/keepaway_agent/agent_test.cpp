@@ -42,8 +42,8 @@ TEST(KeepawayAgent, AnswersEveryThinkWithDoneAndDecodesEverything) {
   EXPECT_TRUE(agent.synchronous());
   EXPECT_EQ(agent.stats().decode_errors, 0);
   EXPECT_EQ(dones, thinks);
-  EXPECT_GT(agent.stats().episodes, 3);   // the referee's "training Keepaway 1" resets were seen
-  EXPECT_GT(kicks, 10);                   // it had the ball and decided
+  EXPECT_GT(agent.stats().episodes, 3);  // the referee's "training Keepaway 1" resets were seen
+  EXPECT_GT(kicks, 10);                  // it had the ball and decided
   ASSERT_NE(agent.keeper(), nullptr);
   EXPECT_GT(agent.keeper()->stats().decisions, 0);
 }

@@ -48,9 +48,9 @@ TEST(BeliefLine, NoPlayersNoCommandsAndOtherLines) {
   EXPECT_EQ(b.side, Side::kRight);
   EXPECT_TRUE(b.players.empty());
   EXPECT_TRUE(b.commands.empty());
-  for (const char* other : {"", "[08:28:52.205] [keepaway] [info] connected as keepers 1 (left side), play mode x",
-                            "[08:28:52.205] [keepaway] [trace] recv (sense_body 0 (view_mode high normal))",
-                            "beliefs are not beliefs"}) {
+  for (const char* other :
+       {"", "[08:28:52.205] [keepaway] [info] connected as keepers 1 (left side), play mode x",
+        "[08:28:52.205] [keepaway] [trace] recv (sense_body 0 (view_mode high normal))", "beliefs are not beliefs"}) {
     std::optional<BeliefLine> out;
     EXPECT_FALSE(parse_belief_line(other, out)) << other;
     EXPECT_FALSE(out) << other;
@@ -83,14 +83,16 @@ TEST(BeliefLine, MalformedBeliefsAreErrors) {
 }
 
 TEST(BeliefLog, NamesTheFileAndLineOfAMalformedBelief) {
-  std::istringstream in("[a] [keepaway] [info] hello\nbelief 1 l 1 self 1 2 3 ball 4 5 1 players cmd \nbelief 2 l 1 self\n");
+  std::istringstream in(
+      "[a] [keepaway] [info] hello\nbelief 1 l 1 self 1 2 3 ball 4 5 1 players cmd \nbelief 2 l 1 self\n");
   try {
     read_belief_log(in, "keeper1.log");
     FAIL() << "no exception";
   } catch (const std::runtime_error& e) {
     EXPECT_NE(std::string(e.what()).find("keeper1.log:3:"), std::string::npos) << e.what();
   }
-  std::istringstream ok("belief 1 l 1 self 1 2 3 ball 4 5 1 players cmd \nother\nbelief 2 l 1 self 1 2 3 ball 4 5 1 players cmd \n");
+  std::istringstream ok(
+      "belief 1 l 1 self 1 2 3 ball 4 5 1 players cmd \nother\nbelief 2 l 1 self 1 2 3 ball 4 5 1 players cmd \n");
   EXPECT_EQ(read_belief_log(ok, "x").size(), 2u);
 }
 
@@ -190,8 +192,8 @@ TEST(BeliefErrors, RecordedRcssserverMatch) {
   const auto& k1 = e.players().at({0, 1});
   const auto& t1 = e.players().at({1, 1});
   EXPECT_EQ(k1.decisions, 172);
-  EXPECT_EQ(k1.compared, 151);   // game times 0-150
-  EXPECT_EQ(k1.clock_stood, 21); // decisions before kick-off, all at time 0
+  EXPECT_EQ(k1.compared, 151);    // game times 0-150
+  EXPECT_EQ(k1.clock_stood, 21);  // decisions before kick-off, all at time 0
   EXPECT_EQ(t1.decisions, 166);
   EXPECT_EQ(t1.compared, 151);
   EXPECT_EQ(t1.others_absent, 0);

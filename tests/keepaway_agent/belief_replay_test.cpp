@@ -89,10 +89,11 @@ void check(const char* name, const BeliefErrors& e, const Bounds& b) {
   const auto self = summarize(e.overall("self"));
   const auto ball = summarize(e.overall("ball"));
   const auto others = summarize(e.overall("others"));
-  std::printf("%-16s self n=%3zu median=%.3f p90=%.3f | ball n=%3zu median=%.3f p90=%.3f | others n=%3zu median=%.3f "
-              "p90=%.3f\n",
-              name, self.count, self.median, self.p90, ball.count, ball.median, ball.p90, others.count, others.median,
-              others.p90);
+  std::printf(
+      "%-16s self n=%3zu median=%.3f p90=%.3f | ball n=%3zu median=%.3f p90=%.3f | others n=%3zu median=%.3f "
+      "p90=%.3f\n",
+      name, self.count, self.median, self.p90, ball.count, ball.median, ball.p90, others.count, others.median,
+      others.p90);
   EXPECT_GT(self.count, 140u);
   EXPECT_GT(ball.count, 140u);
   EXPECT_GT(others.count, 500u);
@@ -120,10 +121,18 @@ BeliefErrors replay_against(const std::string& transcript, const proto::GameLog&
 constexpr Bounds kKeeper{0.05, 0.09, 0.18, 0.8, 0.9, 1.6};
 constexpr Bounds kTaker{0.05, 0.12, 0.3, 2.5, 0.7, 1.4};
 
-TEST(BeliefReplay, Keeper1Offset80) { check("keeper1 o80", replay_against("offset80_keeper1.txt", load_log("offset80.rcg")), kKeeper); }
-TEST(BeliefReplay, Taker1Offset80) { check("taker1 o80", replay_against("offset80_taker1.txt", load_log("offset80.rcg")), kTaker); }
-TEST(BeliefReplay, Keeper1Offset60) { check("keeper1 o60", replay_against("offset60_keeper1.txt", load_log("offset60.rcg")), kKeeper); }
-TEST(BeliefReplay, Taker1Offset60) { check("taker1 o60", replay_against("offset60_taker1.txt", load_log("offset60.rcg")), kTaker); }
+TEST(BeliefReplay, Keeper1Offset80) {
+  check("keeper1 o80", replay_against("offset80_keeper1.txt", load_log("offset80.rcg")), kKeeper);
+}
+TEST(BeliefReplay, Taker1Offset80) {
+  check("taker1 o80", replay_against("offset80_taker1.txt", load_log("offset80.rcg")), kTaker);
+}
+TEST(BeliefReplay, Keeper1Offset60) {
+  check("keeper1 o60", replay_against("offset60_keeper1.txt", load_log("offset60.rcg")), kKeeper);
+}
+TEST(BeliefReplay, Taker1Offset60) {
+  check("taker1 o60", replay_against("offset60_taker1.txt", load_log("offset60.rcg")), kTaker);
+}
 
 // The replay reproduces what the agent believed live (the belief lines it logged while recording): the harness feeds
 // the model as the agent did. Loose, so that improvements of the world model do not break it.

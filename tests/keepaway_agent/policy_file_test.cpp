@@ -137,12 +137,23 @@ INSTANTIATE_TEST_SUITE_P(
         CorruptCase{"wrong_version", [](auto& d) { d["format_version"] = 2; }, "format_version 2 is not supported"},
         CorruptCase{"no_version", [](auto& d) { d.erase("format_version"); }, "format_version: missing"},
         CorruptCase{"wrong_format", [](auto& d) { d["format"] = "other"; }, "format: expected"},
-        CorruptCase{"too_few_blocks", [](auto& d) { d["blocks"].erase(2); }, "expected 3 blocks (one per keeper), got 2"},
-        CorruptCase{"keepers_vs_inputs", [](auto& d) { d["keepers"] = 4; }, "layer_sizes[0]: expected 17 inputs (4n+2t-3), got 13"},
-        CorruptCase{"wrong_keeper_count", [](auto& d) { d["keepers"] = 4; d["layer_sizes"] = {17, 4, 4}; d.erase("input_scaling"); },
+        CorruptCase{"too_few_blocks", [](auto& d) { d["blocks"].erase(2); },
+                    "expected 3 blocks (one per keeper), got 2"},
+        CorruptCase{"keepers_vs_inputs", [](auto& d) { d["keepers"] = 4; },
+                    "layer_sizes[0]: expected 17 inputs (4n+2t-3), got 13"},
+        CorruptCase{"wrong_keeper_count",
+                    [](auto& d) {
+                      d["keepers"] = 4;
+                      d["layer_sizes"] = {17, 4, 4};
+                      d.erase("input_scaling");
+                    },
                     "blocks: expected 4 blocks (one per keeper), got 3"},
         CorruptCase{"keepers_out_of_range", [](auto& d) { d["keepers"] = 1; }, "keepers: 1 is out of range"},
-        CorruptCase{"wrong_outputs", [](auto& d) { d["layer_sizes"] = {13, 4, 2}; }, "expected 3 outputs"},
+        CorruptCase{"wrong_outputs",
+                    [](auto& d) {
+                      d["layer_sizes"] = {13, 4, 2};
+                    },
+                    "expected 3 outputs"},
         CorruptCase{"wrong_rows", [](auto& d) { d["blocks"][1]["layers"][0]["weights"].erase(0); },
                     "blocks[1].layers[0].weights: expected 4 rows, got 3"},
         CorruptCase{"short_row", [](auto& d) { d["blocks"][0]["layers"][1]["weights"][2].erase(0); },
@@ -155,9 +166,11 @@ INSTANTIATE_TEST_SUITE_P(
         CorruptCase{"null_weight", [](auto& d) { d["blocks"][0]["layers"][0]["biases"][1] = nullptr; },
                     "biases[1]: expected a number, got null"},
         CorruptCase{"duplicate_uniform", [](auto& d) { d["blocks"][1]["uniform"] = 1; }, "uniform: 1 appears twice"},
-        CorruptCase{"uniform_out_of_range", [](auto& d) { d["blocks"][1]["uniform"] = 4; }, "uniform: 4 is out of range"},
+        CorruptCase{"uniform_out_of_range", [](auto& d) { d["blocks"][1]["uniform"] = 4; },
+                    "uniform: 4 is out of range"},
         CorruptCase{"bad_activation", [](auto& d) { d["activation"] = "softsign"; }, "unknown activation 'softsign'"},
-        CorruptCase{"scaling_size", [](auto& d) { d["input_scaling"]["scale"].erase(0); }, "input_scaling.scale: expected 13 numbers"},
+        CorruptCase{"scaling_size", [](auto& d) { d["input_scaling"]["scale"].erase(0); },
+                    "input_scaling.scale: expected 13 numbers"},
         CorruptCase{"not_object", [](auto& d) { d = nlohmann::json::array(); }, "expected a JSON object"}),
     [](const auto& info) { return std::string(info.param.name); });
 

@@ -34,9 +34,11 @@ TEST(HandCodedPolicy, HoldsWhenNoTakerWithinFiveMetres) {
 
 TEST(HandCodedPolicy, HoldsWhenEveryPassScoresBelowOrEqualNinety) {
   std::vector<double> f(13, 0.0);
-  f[3] = 2.0;                 // T1 within 5 m
-  f[9] = 10.0; f[11] = 50.0;  // K2: 4 x 10 + 50 = 90, a tie goes to hold
-  f[10] = 5.0; f[12] = 60.0;  // K3: 80
+  f[3] = 2.0;  // T1 within 5 m
+  f[9] = 10.0;
+  f[11] = 50.0;  // K2: 4 x 10 + 50 = 90, a tie goes to hold
+  f[10] = 5.0;
+  f[12] = 60.0;  // K3: 80
   HandCodedPolicy p(3, 2);
   std::mt19937_64 rng(1);
   EXPECT_EQ(p.choose(f, rng), 0);

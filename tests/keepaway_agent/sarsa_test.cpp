@@ -215,8 +215,9 @@ TEST(SarsaFile, SavesMergeTablesAndRoundTripExactly) {
   EXPECT_TRUE(find_table(g, 1)->indices.empty());
   EXPECT_EQ(*find_table(g, 2), *find_table(f, 2));
   // A file of another layout is not overwritten.
-  EXPECT_THROW(save_sarsa_table(path, classic_sarsa_file(4, 3), make_sarsa_table(1, 0, 0, std::vector<double>(1u << 20))),
-               PolicyFileError);
+  EXPECT_THROW(
+      save_sarsa_table(path, classic_sarsa_file(4, 3), make_sarsa_table(1, 0, 0, std::vector<double>(1u << 20))),
+      PolicyFileError);
   EXPECT_EQ(load_sarsa_file(path), g);
   std::filesystem::remove(path);
   std::filesystem::remove(path.string() + ".lock");

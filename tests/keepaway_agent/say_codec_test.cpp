@@ -1,6 +1,6 @@
 // Tests of the say codec and of the command text a cycle produces.
-#include "keepaway_agent/actions.hpp"
 #include "keepaway_agent/say_codec.hpp"
+#include "keepaway_agent/actions.hpp"
 
 #include <gtest/gtest.h>
 

@@ -20,8 +20,8 @@ TEST(StateFeatures, ThirteenVariablesFor3v2) {
   EXPECT_EQ(f.keeper_order, (std::vector<int>{1, 2, 0}));
   EXPECT_EQ(f.taker_order, (std::vector<int>{1, 0}));
   const double ang_k2 = 90.0 - std::atan2(3.0, 4.0) * 180.0 / std::acos(-1.0);  // 53.13 degrees, to Q
-  const std::vector<double> expected = {2, 6, 8, 3, 5, std::sqrt(40.0), 6, std::sqrt(13.0), std::sqrt(45.0),
-                                        5, std::sqrt(73.0), ang_k2, 90};
+  const std::vector<double> expected = {
+      2, 6, 8, 3, 5, std::sqrt(40.0), 6, std::sqrt(13.0), std::sqrt(45.0), 5, std::sqrt(73.0), ang_k2, 90};
   for (std::size_t i = 0; i < expected.size(); ++i) EXPECT_NEAR(f.values[i], expected[i], 1e-9) << "variable " << i;
 }
 
@@ -37,12 +37,24 @@ TEST(StateFeatures, NineteenVariablesFor4v3) {
   EXPECT_EQ(f.taker_order, (std::vector<int>{1, 2, 0}));
   const double s2 = std::sqrt(2.0), s18 = std::sqrt(18.0);
   const std::vector<double> expected = {1,
-                                        3, 4, 5,                                   // d(K1,Ki)
-                                        s2, 2, s18,                                // d(K1,Tj)
-                                        2, std::sqrt(17.0), 6,                     // d(Ki,C)
-                                        1, std::sqrt(5.0), 5,                      // d(Tj,C)
-                                        std::sqrt(5.0), std::sqrt(10.0), std::sqrt(13.0),  // min d(Ki,Tj)
-                                        45, 45, 45};                               // min ang(Ki,K1,Tj)
+                                        3,
+                                        4,
+                                        5,  // d(K1,Ki)
+                                        s2,
+                                        2,
+                                        s18,  // d(K1,Tj)
+                                        2,
+                                        std::sqrt(17.0),
+                                        6,  // d(Ki,C)
+                                        1,
+                                        std::sqrt(5.0),
+                                        5,  // d(Tj,C)
+                                        std::sqrt(5.0),
+                                        std::sqrt(10.0),
+                                        std::sqrt(13.0),  // min d(Ki,Tj)
+                                        45,
+                                        45,
+                                        45};  // min ang(Ki,K1,Tj)
   for (std::size_t i = 0; i < expected.size(); ++i) EXPECT_NEAR(f.values[i], expected[i], 1e-9) << "variable " << i;
   const FeatureLayout L{4, 3};
   EXPECT_EQ(L.d_t_center(1), 10);

@@ -8,10 +8,10 @@ namespace {
 
 TEST(PassCone, BlocksOnlyInsideTheConeAndBetweenTheEnds) {
   const Vec2 from{0, 0}, to{10, 0};
-  EXPECT_TRUE(pass_cone_blocked(from, to, {{5, 1.4}}));    // 1.4 < 0.3 x 5
-  EXPECT_FALSE(pass_cone_blocked(from, to, {{5, 1.6}}));   // 1.6 > 1.5
-  EXPECT_FALSE(pass_cone_blocked(from, to, {{-1, 0}}));    // behind the passer
-  EXPECT_FALSE(pass_cone_blocked(from, to, {{11, 0}}));    // beyond the receiver
+  EXPECT_TRUE(pass_cone_blocked(from, to, {{5, 1.4}}));   // 1.4 < 0.3 x 5
+  EXPECT_FALSE(pass_cone_blocked(from, to, {{5, 1.6}}));  // 1.6 > 1.5
+  EXPECT_FALSE(pass_cone_blocked(from, to, {{-1, 0}}));   // behind the passer
+  EXPECT_FALSE(pass_cone_blocked(from, to, {{11, 0}}));   // beyond the receiver
   EXPECT_FALSE(pass_cone_blocked(from, to, {}));
 }
 

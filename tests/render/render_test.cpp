@@ -55,8 +55,8 @@ TEST(Render, ObjectsAreWhereTheLogPutsThem) {
     const Vec2 p = to_pixel(*scene, v, f);
     return img.at(static_cast<int>(p.x), static_cast<int>(p.y));
   };
-  EXPECT_EQ(pixel({0, 0.3}), kKeeper);   // below the keeper's centre (its body line points right)
-  EXPECT_EQ(pixel({5, 4.7}), kTaker);    // above the taker's centre (it faces down, y grows downwards)
+  EXPECT_EQ(pixel({0, 0.3}), kKeeper);  // below the keeper's centre (its body line points right)
+  EXPECT_EQ(pixel({5, 4.7}), kTaker);   // above the taker's centre (it faces down, y grows downwards)
   EXPECT_EQ(pixel({-5, 0}), kBall);
   EXPECT_EQ(pixel({-11, -11}), kGrass);  // outside the region
   EXPECT_EQ(pixel({0, -10}), kLine);     // the region's top line
@@ -67,7 +67,7 @@ TEST(Render, ObjectsAreWhereTheLogPutsThem) {
   const Image img2 = paint(*later, v);
   const Vec2 bp = to_pixel(*later, v, {-5 + 0.2 * 15, 0});
   EXPECT_EQ(img2.at(static_cast<int>(bp.x), static_cast<int>(bp.y)), kBall);
-  EXPECT_EQ(b.at(19)->ended, "taken");  // the cycle before the reset
+  EXPECT_EQ(b.at(19)->ended, "taken");         // the cycle before the reset
   EXPECT_EQ(b.at(20)->ball_trail.size(), 0u);  // episode 2 starts a new trail
   EXPECT_FALSE(b.at(99).has_value());
 }
@@ -131,7 +131,8 @@ TEST(RenderCli, WritesPicturesAndNamesBadInput) {
            {{"--game-log", (dir / "g.rcg").string(), "--cycles", "9-3", "--gif", "x.gif"}, "--cycles"},
            {{"--game-log", (dir / "g.rcg").string(), "--cycle", "3"}, "output"},
            {{"--game-log", (dir / "g.rcg").string(), "--cycle", "500", "--png", "x.png"}, "no show"},
-           {{"--game-log", (dir / "g.rcg").string(), "--kwy", (dir / "k.kwy").string(), "--episode", "7", "--png", "x.png"},
+           {{"--game-log", (dir / "g.rcg").string(), "--kwy", (dir / "k.kwy").string(), "--episode", "7", "--png",
+             "x.png"},
             "--episode 7"}}) {
     const auto r = run(args);
     EXPECT_EQ(r.status, 2) << r.output;

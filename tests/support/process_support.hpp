@@ -184,7 +184,8 @@ inline std::vector<std::string> read_lines(const std::filesystem::path& path) {
 }
 
 /// Polls `file` until it contains `text` (true) or `timeout` has passed (false).
-inline bool wait_for_text(const std::filesystem::path& file, const std::string& text, std::chrono::milliseconds timeout) {
+inline bool wait_for_text(const std::filesystem::path& file, const std::string& text,
+                          std::chrono::milliseconds timeout) {
   const auto end = std::chrono::steady_clock::now() + timeout;
   while (std::chrono::steady_clock::now() < end) {
     if (slurp(file).find(text) != std::string::npos) return true;

@@ -34,7 +34,7 @@ TEST(BestList, EntersOnlyByStrictlyBeatingTheMinimum) {
   EXPECT_FALSE(list.offer(ind(10, 4.0)));
   EXPECT_FALSE(list.offer(ind(11, 5.0)));  // equal to the minimum is not enough
   EXPECT_EQ(ids(list), (std::vector<std::uint64_t>{3, 2, 1}));
-  EXPECT_TRUE(list.offer(ind(12, 6.5)));   // drops the minimum (id 1)
+  EXPECT_TRUE(list.offer(ind(12, 6.5)));  // drops the minimum (id 1)
   EXPECT_EQ(ids(list), (std::vector<std::uint64_t>{3, 12, 2}));
   EXPECT_DOUBLE_EQ(list.min_fitness(), 6.0);
   EXPECT_TRUE(list.offer(ind(13, 100.0)));

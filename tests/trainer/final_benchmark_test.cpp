@@ -17,7 +17,8 @@ class ScriptedEvaluator final : public Evaluator {
     for (const auto& r : requests) {
       seen.push_back(r);
       const double base = r.keeper_policy == "hand" ? 10.0 : 12.0;
-      out.push_back({std::vector<double>(static_cast<std::size_t>(r.episodes), base + static_cast<double>(r.seed % 10) / 10.0)});
+      out.push_back(
+          {std::vector<double>(static_cast<std::size_t>(r.episodes), base + static_cast<double>(r.seed % 10) / 10.0)});
     }
     return out;
   }

@@ -19,7 +19,7 @@ TEST(GaConfig, ThesisDefaults) {
   EXPECT_EQ(c.max_generations, 200);
   EXPECT_EQ(c.convergence_limit, 50);
   EXPECT_EQ(c.best_list_size, 10);
-  EXPECT_EQ(c.elite, 0);  // the thesis keeps no elite
+  EXPECT_EQ(c.elite, 0);       // the thesis keeps no elite
   EXPECT_EQ(c.tournament, 0);  // ... and selects by roulette wheel
   EXPECT_EQ(c.layout.gene_count(), 117u);
   EXPECT_NO_THROW(c.validate());

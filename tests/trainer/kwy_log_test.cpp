@@ -24,7 +24,8 @@ TEST(KwyLog, ReadsRcssserverLog) {
 }
 
 TEST(KwyLog, IgnoresAPartialLastLineAndReportsGarbage) {
-  const auto log = parse_kwy("# Keepers: 3\n1\t0\t13\t13\to\nnonsense here\n2\t13\t28\t15\tx\n3\t28\t49\t21\to\n4\t49\t7");
+  const auto log =
+      parse_kwy("# Keepers: 3\n1\t0\t13\t13\to\nnonsense here\n2\t13\t28\t15\tx\n3\t28\t49\t21\to\n4\t49\t7");
   ASSERT_EQ(log.episodes.size(), 2u);
   EXPECT_EQ(log.episodes[1].episode, 3);
   EXPECT_EQ(log.errors.size(), 2u);

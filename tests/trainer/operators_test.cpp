@@ -1,4 +1,5 @@
-// Tests of roulette-wheel and tournament selection, one-point crossover and Gaussian and Cauchy mutation with fixed seeds.
+// Tests of roulette-wheel and tournament selection, one-point crossover and Gaussian and Cauchy mutation with fixed
+// seeds.
 #include "trainer/operators.hpp"
 
 #include <gtest/gtest.h>
@@ -201,7 +202,8 @@ TEST(MutateCauchy, RespectsRateAndBounds) {
   g.genes.assign(5000, 0.0);
   const std::size_t n = mutate(g, MutationDistribution::kCauchy, 0.1, 1.0, {-2.0, 2.0}, rng);
   EXPECT_NEAR(static_cast<double>(n) / 5000.0, 0.1, 0.015);
-  EXPECT_EQ(static_cast<std::size_t>(std::count_if(g.genes.begin(), g.genes.end(), [](double x) { return x != 0.0; })), n);
+  EXPECT_EQ(static_cast<std::size_t>(std::count_if(g.genes.begin(), g.genes.end(), [](double x) { return x != 0.0; })),
+            n);
   for (const double x : g.genes) {
     EXPECT_GE(x, -2.0);
     EXPECT_LE(x, 2.0);

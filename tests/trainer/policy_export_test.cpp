@@ -26,7 +26,7 @@ TEST(PolicyExport, GeneOrderIsKeeperThenRowMajorWeights) {
   ASSERT_EQ(p.blocks.size(), 3u);
   EXPECT_EQ(p.layer_sizes, (std::vector<int>{13, 3}));
   const auto& k2 = p.block_for(2)->layers.at(0);
-  EXPECT_DOUBLE_EQ(k2.weights.at(0), 39 / 1000.0);            // keeper 2 starts at gene 39
+  EXPECT_DOUBLE_EQ(k2.weights.at(0), 39 / 1000.0);              // keeper 2 starts at gene 39
   EXPECT_DOUBLE_EQ(k2.weights.at(13 + 4), (39 + 17) / 1000.0);  // row 1 (pass to K2), input 4
   EXPECT_EQ(k2.biases, (std::vector<double>{0.0, 0.0, 0.0}));
   ASSERT_TRUE(p.input_scaling.has_value());
@@ -45,7 +45,8 @@ TEST(PolicyExport, BiasesAndHiddenLayersRoundTripThroughAFile) {
   keepaway::Provenance prov;
   prov.trainer_seed = 5;
   prov.fitness = 12.5;
-  const auto path = std::filesystem::temp_directory_path() / ("trainer_policy_test_" + std::to_string(::getpid()) + ".json");
+  const auto path =
+      std::filesystem::temp_directory_path() / ("trainer_policy_test_" + std::to_string(::getpid()) + ".json");
   write_genome_policy(layout, g, path, prov);
   const keepaway::PolicyFile loaded = keepaway::load_policy_file(path);
   std::filesystem::remove(path);

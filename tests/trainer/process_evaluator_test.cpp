@@ -4,10 +4,10 @@
 
 #include <gtest/gtest.h>
 
-#include "keepaway_agent/join_gaps.hpp"
 #include <spdlog/sinks/null_sink.h>
 #include <sys/wait.h>
 #include <unistd.h>
+#include "keepaway_agent/join_gaps.hpp"
 
 #include <algorithm>
 #include <cerrno>
@@ -94,11 +94,11 @@ TEST_F(ProcessEvaluatorTest, ServerCommandHasTheClassicSetUp) {
   const auto reqs = requests(1, 10);
   const auto argv = ev.server_command(reqs[0], {7001, 7002, 7003}, "/logs");
   const auto has = [&](const std::string& s) { return std::find(argv.begin(), argv.end(), s) != argv.end(); };
-  for (const char* t : {"server::port=7001", "server::coach_port=7002", "server::olcoach_port=7003",
-                        "server::synch_mode=true", "server::keepaway=true", "server::keepaway_start=-1",
-                        "server::half_time=-1", "server::use_offside=false", "server::forbid_kick_off_offside=false",
-                        "server::stamina_inc_max=3500", "server::synch_offset=80", "server::visible_angle=360",
-                        "server::drop_ball_time=0", "server::keepaway_log_dir=/logs", "--max-episodes"}) {
+  for (const char* t :
+       {"server::port=7001", "server::coach_port=7002", "server::olcoach_port=7003", "server::synch_mode=true",
+        "server::keepaway=true", "server::keepaway_start=-1", "server::half_time=-1", "server::use_offside=false",
+        "server::forbid_kick_off_offside=false", "server::stamina_inc_max=3500", "server::synch_offset=80",
+        "server::visible_angle=360", "server::drop_ball_time=0", "server::keepaway_log_dir=/logs", "--max-episodes"}) {
     EXPECT_TRUE(has(t)) << t;
   }
 }
@@ -125,7 +125,9 @@ TEST_F(ProcessEvaluatorTest, HeldKickoffWaitsForEveryDoneAndKeepsPlayersPatient)
   const auto player = trainer_kickoff.player_command(reqs[0], 0, 7001, "/p.json");
   EXPECT_EQ(std::find(player.begin(), player.end(), "--server-timeout-ms"), player.end());
   // Seeds as the in-process match derives them: keeper1's differs from taker1's and from another request's.
-  const auto seed_of = [](const std::vector<std::string>& argv) { return *(std::find(argv.begin(), argv.end(), "--seed") + 1); };
+  const auto seed_of = [](const std::vector<std::string>& argv) {
+    return *(std::find(argv.begin(), argv.end(), "--seed") + 1);
+  };
   EXPECT_NE(seed_of(keeper), seed_of(held.player_command(reqs[0], 3, 7001, "/p.json")));
   EXPECT_NE(seed_of(keeper), seed_of(held.player_command(requests(2, 10)[1], 0, 7001, "/p.json")));
 }
@@ -162,7 +164,8 @@ TEST_F(ProcessEvaluatorTest, WithoutTheHeldClockPlayersJoinInAChainWithTheMatchs
 }
 
 TEST_F(ProcessEvaluatorTest, KickoffNamesRoundTrip) {
-  for (Kickoff k : {Kickoff::kHeld, Kickoff::kTrainer, Kickoff::kServer}) EXPECT_EQ(kickoff_from_name(kickoff_name(k)), k);
+  for (Kickoff k : {Kickoff::kHeld, Kickoff::kTrainer, Kickoff::kServer})
+    EXPECT_EQ(kickoff_from_name(kickoff_name(k)), k);
   EXPECT_THROW(kickoff_from_name("magic"), std::invalid_argument);
 }
 

@@ -4,10 +4,10 @@
 
 #include <gtest/gtest.h>
 
+#include <spdlog/sinks/null_sink.h>
 #include <algorithm>
 #include <cmath>
 #include <set>
-#include <spdlog/sinks/null_sink.h>
 
 #include "trainer/fake_evaluator.hpp"
 #include "trainer/run_files.hpp"
@@ -257,8 +257,10 @@ TEST(ThreePhaseGa, CommonSeedsGiveOneSeedPerBatch) {
     for (const auto& batch : ev.batches) {
       std::set<std::uint64_t> seeds;
       for (const auto& r : batch) seeds.insert(r.seed);
-      if (common) EXPECT_EQ(seeds.size(), 1u);
-      else EXPECT_EQ(seeds.size(), batch.size());
+      if (common)
+        EXPECT_EQ(seeds.size(), 1u);
+      else
+        EXPECT_EQ(seeds.size(), batch.size());
     }
   }
 }

@@ -7,8 +7,8 @@
 #include <sstream>
 #include <thread>
 
-#include <CLI/CLI.hpp>
 #include <spdlog/spdlog.h>
+#include <CLI/CLI.hpp>
 
 #include "keepaway_agent/join_gaps.hpp"
 #include "keepaway_agent/policy.hpp"
@@ -38,19 +38,21 @@ int main(int argc, char** argv) {
   int keepers = 3, takers = 2;
   std::vector<std::string> server_args;
   std::string csv;
-  CLI::App app{"evaluate_policy: plays keepaway episodes in-process (minisim's server and the keepaway agents in one "
-               "process, the trainer's evaluator) and prints each keeper policy's mean episode duration, std and 95 % "
-               "CI. For the UDP benchmark use scripts/benchmark_policies.sh."};
+  CLI::App app{
+      "evaluate_policy: plays keepaway episodes in-process (minisim's server and the keepaway agents in one "
+      "process, the trainer's evaluator) and prints each keeper policy's mean episode duration, std and 95 % "
+      "CI. For the UDP benchmark use scripts/benchmark_policies.sh."};
   app.add_option("--policies", policies, "comma-separated keeper policies: hand, random, hold, nn:FILE")
       ->capture_default_str();
   app.add_option("--episodes", episodes, "episodes per policy")->capture_default_str()->check(CLI::Range(1, 10000000));
   app.add_option("--episodes-per-match", per_match, "episodes of one match (matches run in parallel)")
       ->capture_default_str()
       ->check(CLI::Range(1, 10000000));
-  app.add_option("--join-cycles", join_text, "cycles between one player's join and the next's, so the players' vision "
-                                           "timers start at different cycles as when processes join a running server: "
-                                           "seeded (each match draws its gaps from its seed, as "
-                                           "scripts/benchmark_policies.sh does) or a number 0..1000 for every gap")
+  app.add_option("--join-cycles", join_text,
+                 "cycles between one player's join and the next's, so the players' vision "
+                 "timers start at different cycles as when processes join a running server: "
+                 "seeded (each match draws its gaps from its seed, as "
+                 "scripts/benchmark_policies.sh does) or a number 0..1000 for every gap")
       ->capture_default_str();
   app.add_option("--seed", seed, "seed of the matches (the same seed gives the same episodes)")->capture_default_str();
   app.add_option("--jobs", jobs, "matches in parallel (threads)")->capture_default_str()->check(CLI::Range(1, 256));

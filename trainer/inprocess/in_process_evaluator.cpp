@@ -44,7 +44,8 @@ EvalResult InProcessEvaluator::evaluate_one(const EvalRequest& request) const {
         return keepaway::make_policy(spec, keepers, takers, unum);
       };
     } else {
-      const auto file = std::make_shared<const keepaway::PolicyFile>(genome_to_policy(options_.layout, *request.genome));
+      const auto file =
+          std::make_shared<const keepaway::PolicyFile>(genome_to_policy(options_.layout, *request.genome));
       mo.keeper_policy = [file, label = request.label](int unum) {
         return std::unique_ptr<keepaway::Policy>(std::make_unique<keepaway::NeuralPolicy>(*file, unum, "nn:" + label));
       };
@@ -53,15 +54,18 @@ EvalResult InProcessEvaluator::evaluate_one(const EvalRequest& request) const {
   } catch (const EvaluationError&) {
     throw;
   } catch (const std::exception& e) {
-    throw EvaluationError("in-process match " + request.label + " (seed " + std::to_string(request.seed) + "): " + e.what());
+    throw EvaluationError("in-process match " + request.label + " (seed " + std::to_string(request.seed) +
+                          "): " + e.what());
   }
 }
 
 std::vector<EvalResult> InProcessEvaluator::evaluate(std::span<const EvalRequest> requests) {
   std::vector<EvalResult> results(requests.size());
-  run_requests_in_parallel(requests.size(), options_.jobs, [&](std::size_t i) { results[i] = evaluate_one(requests[i]); });
+  run_requests_in_parallel(requests.size(), options_.jobs,
+                           [&](std::size_t i) { results[i] = evaluate_one(requests[i]); });
   const auto threads = std::min<std::size_t>(static_cast<std::size_t>(std::max(options_.jobs, 1)), requests.size());
-  if (log_) log_->debug("in-process evaluator: {} matches on {} threads", requests.size(), std::max<std::size_t>(threads, 1));
+  if (log_)
+    log_->debug("in-process evaluator: {} matches on {} threads", requests.size(), std::max<std::size_t>(threads, 1));
   return results;
 }
 

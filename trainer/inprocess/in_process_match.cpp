@@ -118,7 +118,9 @@ void InProcessMatch::connect_all() {
   // keepaway_start -1: a trainer holds the server (eye on: every cycle waits for its (done)) while the players join,
   // then starts play, as the process evaluator's and the golden test's trainer do over UDP.
   const bool held = params_.server.keepaway_start < 0;
-  auto trainer = [&](const std::string& text) { server_->receive(ClientKind::kTrainer, kTrainerClient, text, now_ms_); };
+  auto trainer = [&](const std::string& text) {
+    server_->receive(ClientKind::kTrainer, kTrainerClient, text, now_ms_);
+  };
   if (held) {
     trainer("(init (version " + std::to_string(options_.setup.protocol_version) + "))");
     trainer("(eye on)");
@@ -130,7 +132,8 @@ void InProcessMatch::connect_all() {
   for (std::size_t i = 0; i < agents_.size(); ++i) {
     server_->receive(ClientKind::kPlayer, static_cast<ClientId>(i + 1), agents_[i]->init_command(), now_ms_);
     pump();
-    if (!agents_[i]->initialised()) throw std::runtime_error("in-process match: player " + std::to_string(i + 1) + " was refused");
+    if (!agents_[i]->initialised())
+      throw std::runtime_error("in-process match: player " + std::to_string(i + 1) + " was refused");
     // The gap before the next player; after the last one play starts (as the process evaluator and the UDP chain do).
     for (int c = 0; i + 1 < agents_.size() && c < gaps[i]; ++c) {
       if (held) trainer("(done)");
@@ -179,8 +182,8 @@ const std::vector<EpisodeRecord>& InProcessMatch::run(int episodes) {
   const std::int64_t first = cycles();
   while (static_cast<int>(episodes_.size()) < episodes) {
     if (cycles() - first > cap) {
-      throw std::runtime_error("in-process match (seed " + std::to_string(options_.setup.seed) + "): " +
-                               std::to_string(episodes_.size()) + " of " + std::to_string(episodes) +
+      throw std::runtime_error("in-process match (seed " + std::to_string(options_.setup.seed) +
+                               "): " + std::to_string(episodes_.size()) + " of " + std::to_string(episodes) +
                                " episodes after " + std::to_string(cap) + " cycles");
     }
     advance();

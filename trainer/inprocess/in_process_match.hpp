@@ -23,11 +23,11 @@ namespace trainer::inprocess {
 
 /// One ended episode, as its .kwy line gives it.
 struct EpisodeRecord {
-  int episode = 0;     ///< 1-based
-  int start = 0;       ///< cycle the episode began
-  int end = 0;         ///< cycle it ended
-  int duration = 0;    ///< end - start (cycles)
-  char reason = 'o';   ///< 'o' ball out of the region, 't' taken by the takers
+  int episode = 0;    ///< 1-based
+  int start = 0;      ///< cycle the episode began
+  int end = 0;        ///< cycle it ended
+  int duration = 0;   ///< end - start (cycles)
+  char reason = 'o';  ///< 'o' ball out of the region, 't' taken by the takers
   bool operator==(const EpisodeRecord&) const = default;
 };
 
@@ -37,14 +37,14 @@ using KeeperPolicyFactory = std::function<std::unique_ptr<keepaway::Policy>(int 
 /// How a match is run.
 struct MatchOptions {
   MatchSetup setup;
-  KeeperPolicyFactory keeper_policy;        ///< null: the hand-coded policy
-  long max_cycles = 0;                      ///< safety cap on server steps (0: 20000 + 5000 per episode)
-  std::string kwy_path;                     ///< also write the .kwy log here (empty: none)
+  KeeperPolicyFactory keeper_policy;  ///< null: the hand-coded policy
+  long max_cycles = 0;                ///< safety cap on server steps (0: 20000 + 5000 per episode)
+  std::string kwy_path;               ///< also write the .kwy log here (empty: none)
   /// Server cycles run after each player joins, before the next (0: none); keepaway::kSeededJoinGaps: 1-3 each,
   /// drawn from the match seed (keepaway::join_gaps), so matches cover the arrangements of vision timers.
   int join_cycles = 0;
-  bool paired_episodes = false;             ///< reseed the server at every episode from the match seed (see minisim)
-  std::shared_ptr<spdlog::logger> logger;   ///< server and agent logs (null: silent)
+  bool paired_episodes = false;            ///< reseed the server at every episode from the match seed (see minisim)
+  std::shared_ptr<spdlog::logger> logger;  ///< server and agent logs (null: silent)
 };
 
 /// A match in one thread: no sockets, no threads, no sleeping, no wall clock. The agents run the same decode,

@@ -27,10 +27,10 @@ struct KeepawayEnv::Shared {
   int decider = 0;               ///< the keeper a decision is for
   int action = 0;                ///< the caller's answer to a decision
   std::string error;
-  bool pending = false;          ///< caller side: a decision waits for step()
-  bool in_flight = false;        ///< caller side: step_async() handed over, step_wait() not yet called
-  bool resetting = false;        ///< caller side: reset_async() started the match, reset_wait() not yet called
-  int last_cycle = -1;           ///< caller side: cycle of the previous decision
+  bool pending = false;            ///< caller side: a decision waits for step()
+  bool in_flight = false;          ///< caller side: step_async() handed over, step_wait() not yet called
+  bool resetting = false;          ///< caller side: reset_async() started the match, reset_wait() not yet called
+  int last_cycle = -1;             ///< caller side: cycle of the previous decision
   std::vector<int> last_cycle_of;  ///< caller side: per uniform number, cycle of its previous decision (-1: none)
   std::thread thread;
 
@@ -109,7 +109,8 @@ void run_match(std::shared_ptr<Shared> shared, MatchOptions options, long cap) {
       match.advance();
       if (!s.report_episode_end()) break;
       const auto& st = match.server().simulation().state();
-      if (st.keepaway.counted && st.time - st.keepaway.episode_start >= cap && s.truncated_episode != st.keepaway.episode) {
+      if (st.keepaway.counted && st.time - st.keepaway.episode_start >= cap &&
+          s.truncated_episode != st.keepaway.episode) {
         s.truncated_episode = st.keepaway.episode;
         if (!s.hand_over(Shared::Event::kTruncated, st.time)) break;
       }
@@ -138,7 +139,8 @@ KeepawayEnv::KeepawayEnv(EnvOptions options) : options_(std::move(options)) {
   learners_ = options_.learners.empty() ? std::vector<int>{options_.learner_unum} : options_.learners;
   std::sort(learners_.begin(), learners_.end());
   for (std::size_t i = 0; i < learners_.size(); ++i) {
-    if (learners_[i] < 1 || learners_[i] > options_.setup.keepers) throw std::invalid_argument("learners must be in 1..keepers");
+    if (learners_[i] < 1 || learners_[i] > options_.setup.keepers)
+      throw std::invalid_argument("learners must be in 1..keepers");
     if (i > 0 && learners_[i] == learners_[i - 1]) throw std::invalid_argument("a learner is named twice");
   }
   if (options_.max_episode_cycles < 1) throw std::invalid_argument("max_episode_cycles must be >= 1");
@@ -166,7 +168,8 @@ int KeepawayEnv::decider() const { return shared_ && shared_->pending ? shared_-
 
 EnvFrame KeepawayEnv::frame() const {
   // The caller's turn: the match thread waits, so its state can be read.
-  if (!shared_ || shared_->in_flight || shared_->resetting || !shared_->match) throw std::logic_error("KeepawayEnv::frame without a match (call reset())");
+  if (!shared_ || shared_->in_flight || shared_->resetting || !shared_->match)
+    throw std::logic_error("KeepawayEnv::frame without a match (call reset())");
   const auto& sim = shared_->match->server().simulation();
   const auto& st = sim.state();
   EnvFrame f;
@@ -199,7 +202,8 @@ void KeepawayEnv::reset_async(std::uint64_t seed) {
   const int k = options_.setup.keepers, t = options_.setup.takers;
   std::weak_ptr<Shared> weak = shared_;
   mo.keeper_policy = [weak, others, learners, k, t](int unum) -> std::unique_ptr<keepaway::Policy> {
-    if (std::binary_search(learners.begin(), learners.end(), unum)) return std::make_unique<ExternalPolicy>(weak.lock(), unum);
+    if (std::binary_search(learners.begin(), learners.end(), unum))
+      return std::make_unique<ExternalPolicy>(weak.lock(), unum);
     if (others) return others(unum);
     return std::make_unique<keepaway::HandCodedPolicy>(k, t);
   };

@@ -12,13 +12,13 @@ namespace trainer::inprocess {
 
 /// What a match is: its size, its seed and any rcssserver-style overrides.
 struct MatchSetup {
-  int keepers = 3;                          ///< n (left side, connect first)
-  int takers = 2;                           ///< t (right side)
-  double region_length_m = 20.0;            ///< server::keepaway_length (m)
-  double region_width_m = 20.0;             ///< server::keepaway_width (m)
-  std::uint64_t seed = 1;                   ///< match seed: server and agents derive their streams from it
-  std::vector<std::string> server_args;     ///< extra server::name=value / player::name=value tokens (override the set-up)
-  int protocol_version = 15;                ///< protocol version the agents speak
+  int keepers = 3;                       ///< n (left side, connect first)
+  int takers = 2;                        ///< t (right side)
+  double region_length_m = 20.0;         ///< server::keepaway_length (m)
+  double region_width_m = 20.0;          ///< server::keepaway_width (m)
+  std::uint64_t seed = 1;                ///< match seed: server and agents derive their streams from it
+  std::vector<std::string> server_args;  ///< extra server::name=value / player::name=value tokens (override the set-up)
+  int protocol_version = 15;             ///< protocol version the agents speak
 };
 
 /// The tokens minisim gets from the process evaluator for the same match: synch mode, keepaway, keepaway_start -1,

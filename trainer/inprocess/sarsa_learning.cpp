@@ -21,7 +21,8 @@ void validate(const SarsaLearning& l) {
   if (!(l.hours > 0.0) || !std::isfinite(l.hours) || l.hours > 10000.0) {
     throw std::invalid_argument("hours must be in (0, 10000], got " + std::to_string(l.hours));
   }
-  if (l.keepers < 2 || l.keepers > 11 || l.takers < 1 || l.takers > 11) throw std::invalid_argument("keepers 2..11 and takers 1..11");
+  if (l.keepers < 2 || l.keepers > 11 || l.takers < 1 || l.takers > 11)
+    throw std::invalid_argument("keepers 2..11 and takers 1..11");
   if (l.save_every_episodes < 1) throw std::invalid_argument("save_every_episodes must be at least 1");
   (void)keepaway::parse_join_cycles(keepaway::join_cycles_name(l.join_cycles));
   keepaway::PolicyOptions o;

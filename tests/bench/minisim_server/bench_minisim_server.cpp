@@ -68,12 +68,14 @@ void BM_SynchCycleInProcess(benchmark::State& state) {
   minisim::server::Server server(params, 1, minisim::server::ServerOptions{}, out, nullptr);
   using minisim::server::ClientKind;
   for (minisim::server::ClientId c = 1; c <= 5; ++c)
-    server.receive(ClientKind::kPlayer, c, c <= 3 ? std::string_view("(init Keepers (version 15))") : "(init Takers (version 15))", 0);
+    server.receive(ClientKind::kPlayer, c,
+                   c <= 3 ? std::string_view("(init Keepers (version 15))") : "(init Takers (version 15))", 0);
   server.receive(ClientKind::kTrainer, 6, "(init (version 15))", 0);
   server.receive(ClientKind::kTrainer, 6, "(start)", 0);
   server.poll(0);
   for (auto _ : state) {
-    for (minisim::server::ClientId c = 1; c <= 5; ++c) server.receive(ClientKind::kPlayer, c, std::string_view("(done)\0", 7), 0);
+    for (minisim::server::ClientId c = 1; c <= 5; ++c)
+      server.receive(ClientKind::kPlayer, c, std::string_view("(done)\0", 7), 0);
     server.poll(0);
   }
   state.SetItemsProcessed(state.iterations());

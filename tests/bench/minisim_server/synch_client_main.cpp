@@ -20,12 +20,17 @@ int main(int argc, char** argv) {
       }
       return argv[++i];
     };
-    if (a == "--port") port = std::atoi(next());
-    else if (a == "--trainer-port") trainer_port = std::atoi(next());
-    else if (a == "--cycles") cycles = std::atoll(next());
-    else if (a == "--version") version = std::atoi(next());
+    if (a == "--port")
+      port = std::atoi(next());
+    else if (a == "--trainer-port")
+      trainer_port = std::atoi(next());
+    else if (a == "--cycles")
+      cycles = std::atoll(next());
+    else if (a == "--version")
+      version = std::atoi(next());
     else {
-      std::printf("Usage: minisim_bench_client [--port P] [--trainer-port P (0: no trainer)] [--cycles N] [--version V]\n");
+      std::printf(
+          "Usage: minisim_bench_client [--port P] [--trainer-port P (0: no trainer)] [--cycles N] [--version V]\n");
       return a == "--help" ? 0 : 2;
     }
   }

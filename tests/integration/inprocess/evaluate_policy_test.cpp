@@ -50,8 +50,8 @@ double mean_of(const std::string& table, const std::string& spec) {
 TEST(EvaluatePolicy, PrintsOneRowPerPolicyAndTheSameFiguresForAnyJobs) {
   TempDir dir("evaluate_policy");
   const fs::path csv = dir.path() / "d.csv";
-  const Outcome two = run_evaluate(dir, {"--policies", "hold,hand", "--episodes", "12", "--jobs", "2", "--seed", "5", "--csv",
-                            csv.string()});
+  const Outcome two = run_evaluate(
+      dir, {"--policies", "hold,hand", "--episodes", "12", "--jobs", "2", "--seed", "5", "--csv", csv.string()});
   ASSERT_EQ(two.code, 0) << two.output;
   const double hold = mean_of(two.output, "hold");
   const double hand = mean_of(two.output, "hand");
@@ -65,10 +65,11 @@ TEST(EvaluatePolicy, PrintsOneRowPerPolicyAndTheSameFiguresForAnyJobs) {
   const Outcome one = run_evaluate(dir, {"--policies", "hold,hand", "--episodes", "12", "--jobs", "1", "--seed", "5"});
   ASSERT_EQ(one.code, 0) << one.output;
   EXPECT_EQ(one.output, two.output);
-  const Outcome other = run_evaluate(dir, {"--policies", "hold,hand", "--episodes", "12", "--jobs", "1", "--seed", "6"});
+  const Outcome other =
+      run_evaluate(dir, {"--policies", "hold,hand", "--episodes", "12", "--jobs", "1", "--seed", "6"});
   EXPECT_NE(other.output, two.output) << "another seed plays other episodes";
-  const Outcome held = run_evaluate(dir, {"--policies", "hold,hand", "--episodes", "12", "--jobs", "1", "--seed", "5",
-                                          "--join-cycles", "0"});
+  const Outcome held = run_evaluate(
+      dir, {"--policies", "hold,hand", "--episodes", "12", "--jobs", "1", "--seed", "5", "--join-cycles", "0"});
   ASSERT_EQ(held.code, 0) << held.output;
   EXPECT_NE(held.output, two.output) << "joining before the first cycle changes when the players see";
 }

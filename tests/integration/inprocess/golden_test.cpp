@@ -30,11 +30,13 @@ std::string udp_match(const MatchSetup& setup, int episodes, const fs::path& dir
     if (t != "server::keepaway_logging=false") server.push_back(t);
   }
   const std::uint64_t server_seed = match_stream_seed(setup.seed, "server");
-  for (const std::string& t : std::vector<std::string>{"server::keepaway_logging=true", "server::keepaway_log_dir=" + dir.string(), std::string("server::keepaway_log_fixed=true"),
-        std::string("server::keepaway_log_fixed_name=kwy"), "server::port=" + std::to_string(port),
-        "server::coach_port=" + std::to_string(port + 1), "server::olcoach_port=" + std::to_string(port + 2),
-        std::string("--max-episodes"), std::to_string(episodes), std::string("--seed"), std::to_string(server_seed),
-        std::string("--synch-timeout-ms"), std::string("60000")}) {
+  for (const std::string& t : std::vector<std::string>{
+           "server::keepaway_logging=true", "server::keepaway_log_dir=" + dir.string(),
+           std::string("server::keepaway_log_fixed=true"), std::string("server::keepaway_log_fixed_name=kwy"),
+           "server::port=" + std::to_string(port), "server::coach_port=" + std::to_string(port + 1),
+           "server::olcoach_port=" + std::to_string(port + 2), std::string("--max-episodes"), std::to_string(episodes),
+           std::string("--seed"), std::to_string(server_seed), std::string("--synch-timeout-ms"),
+           std::string("60000")}) {
     server.push_back(t);
   }
   ChildProcess srv(server, dir / "minisim.log");
@@ -50,12 +52,11 @@ std::string udp_match(const MatchSetup& setup, int episodes, const fs::path& dir
     const bool keeper = i < setup.keepers;
     const fs::path log = dir / ("player" + std::to_string(i + 1) + ".log");
     players.push_back(std::make_unique<ChildProcess>(
-        std::vector<std::string>{bin + "/keepaway_player", "--role", keeper ? "keeper" : "taker", "--keepers",
-                                 std::to_string(setup.keepers), "--takers", std::to_string(setup.takers), "--host",
-                                 "127.0.0.1", "--port", std::to_string(port), "--team", keeper ? "keepers" : "takers",
-                                 "--policy", "hand", "--seed",
-                                 std::to_string(match_stream_seed(setup.seed, agent_stream_name(setup, i))),
-                                 "--server-timeout-ms", "20000"},
+        std::vector<std::string>{
+            bin + "/keepaway_player", "--role", keeper ? "keeper" : "taker", "--keepers", std::to_string(setup.keepers),
+            "--takers", std::to_string(setup.takers), "--host", "127.0.0.1", "--port", std::to_string(port), "--team",
+            keeper ? "keepers" : "takers", "--policy", "hand", "--seed",
+            std::to_string(match_stream_seed(setup.seed, agent_stream_name(setup, i))), "--server-timeout-ms", "20000"},
         log));
     if (!wait_for_text(log, "connected as", 10s)) return "player " + std::to_string(i + 1) + " did not connect";
   }

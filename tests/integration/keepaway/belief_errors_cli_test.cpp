@@ -25,8 +25,8 @@ CliRun belief_errors(const std::vector<std::string>& args) {
 }
 
 TEST(BeliefErrorsCli, ReportsARecordedMatch) {
-  const CliRun r = belief_errors({"--game-log", (kData / "offset80.rcg").string(),
-                               (kData / "offset80_keeper1_beliefs.txt").string()});
+  const CliRun r = belief_errors(
+      {"--game-log", (kData / "offset80.rcg").string(), (kData / "offset80_keeper1_beliefs.txt").string()});
   ASSERT_EQ(r.status, 0) << r.output;
   EXPECT_NE(r.output.find("median_m"), std::string::npos) << r.output;
 }
@@ -54,7 +54,7 @@ TEST(BeliefErrorsCli, WrongCommandLinesAndBadInputsExitTwo) {
 
 TEST(BeliefErrorsCli, AReportThatCannotBeWrittenExitsOne) {
   const CliRun r = belief_errors({"--game-log", (kData / "offset80.rcg").string(), "--csv", "/nonexistent_dir/x.csv",
-                               (kData / "offset80_keeper1_beliefs.txt").string()});
+                                  (kData / "offset80_keeper1_beliefs.txt").string()});
   EXPECT_EQ(r.status, 1) << r.output;
   EXPECT_NE(r.output.find("cannot write"), std::string::npos) << r.output;
 }

@@ -31,22 +31,52 @@ fs::path play_minisim_match(const fs::path& dir, const std::vector<std::string>&
   fs::create_directories(dir);
   const int port = ka::test::free_port_triple();
   const std::string p = std::to_string(port);
-  std::vector<std::string> server_args = {
-      bin + "/minisim", "server::synch_mode=true", "server::keepaway=true", "server::keepaway_start=0",
-      "server::keepaway_logging=true", "server::keepaway_log_dir=" + dir.string(), "server::keepaway_log_fixed=true",
-      "server::keepaway_log_fixed_name=kwy", "server::half_time=-1", "server::use_offside=false",
-      "server::forbid_kick_off_offside=false", "server::drop_ball_time=0", "server::stamina_inc_max=3500",
-      "server::synch_offset=80", "server::visible_angle=360", "server::game_logging=false", "server::text_logging=false",
-      "server::port=" + p, "server::coach_port=" + std::to_string(port + 1), "server::olcoach_port=" + std::to_string(port + 2),
-      "--max-episodes", std::to_string(episodes), "--seed", "7"};
+  std::vector<std::string> server_args = {bin + "/minisim",
+                                          "server::synch_mode=true",
+                                          "server::keepaway=true",
+                                          "server::keepaway_start=0",
+                                          "server::keepaway_logging=true",
+                                          "server::keepaway_log_dir=" + dir.string(),
+                                          "server::keepaway_log_fixed=true",
+                                          "server::keepaway_log_fixed_name=kwy",
+                                          "server::half_time=-1",
+                                          "server::use_offside=false",
+                                          "server::forbid_kick_off_offside=false",
+                                          "server::drop_ball_time=0",
+                                          "server::stamina_inc_max=3500",
+                                          "server::synch_offset=80",
+                                          "server::visible_angle=360",
+                                          "server::game_logging=false",
+                                          "server::text_logging=false",
+                                          "server::port=" + p,
+                                          "server::coach_port=" + std::to_string(port + 1),
+                                          "server::olcoach_port=" + std::to_string(port + 2),
+                                          "--max-episodes",
+                                          std::to_string(episodes),
+                                          "--seed",
+                                          "7"};
   auto server = std::make_unique<ChildProcess>(server_args, dir / "minisim.log");
   EXPECT_TRUE(ka::test::wait_udp_ports_bound(port, 3, std::chrono::seconds(20))) << slurp(dir / "minisim.log");
   std::vector<std::unique_ptr<ChildProcess>> players;
   for (int i = 1; i <= 5; ++i) {
     const bool keeper = i <= 3;
-    std::vector<std::string> argv{bin + "/keepaway_player", "--role", keeper ? "keeper" : "taker", "--keepers", "3", "--takers", "2",
-                                  "--host", "127.0.0.1", "--port", p, "--team", keeper ? "Keepers" : "Takers",
-                                  "--seed", std::to_string(100 + i), "--server-timeout-ms", "2000"};
+    std::vector<std::string> argv{bin + "/keepaway_player",
+                                  "--role",
+                                  keeper ? "keeper" : "taker",
+                                  "--keepers",
+                                  "3",
+                                  "--takers",
+                                  "2",
+                                  "--host",
+                                  "127.0.0.1",
+                                  "--port",
+                                  p,
+                                  "--team",
+                                  keeper ? "Keepers" : "Takers",
+                                  "--seed",
+                                  std::to_string(100 + i),
+                                  "--server-timeout-ms",
+                                  "2000"};
     if (keeper) argv.insert(argv.end(), keeper_args.begin(), keeper_args.end());
     players.push_back(std::make_unique<ChildProcess>(argv, dir / ("player" + std::to_string(i) + ".log")));
     // Keepers first (the left side): each player joins once the one before it is in.
@@ -54,7 +84,8 @@ fs::path play_minisim_match(const fs::path& dir, const std::vector<std::string>&
     EXPECT_TRUE(ka::test::wait_for_text(log, "connected as", std::chrono::seconds(20))) << slurp(log);
   }
   const auto status = server->wait_for(std::chrono::seconds(90));
-  EXPECT_TRUE(status.has_value()) << "minisim did not finish " << episodes << " episodes in 90 s; log:\n" << slurp(dir / "minisim.log");
+  EXPECT_TRUE(status.has_value()) << "minisim did not finish " << episodes << " episodes in 90 s; log:\n"
+                                  << slurp(dir / "minisim.log");
   if (status) EXPECT_EQ(*status, 0) << slurp(dir / "minisim.log");
   // Players notice the server is gone and exit cleanly by themselves.
   for (std::size_t i = 0; i < players.size(); ++i) {
@@ -120,7 +151,8 @@ TEST(KeepawayMatch, SarsaKeepersLearnOverUdpIntoOneWeightFile) {
   const auto second = tables();
   ASSERT_EQ(second.size(), 3u);
   for (std::size_t k = 0; k < 3; ++k) EXPECT_GE(second[k].second, first[k].second);
-  EXPECT_GT(second[0].second + second[1].second + second[2].second, first[0].second + first[1].second + first[2].second);
+  EXPECT_GT(second[0].second + second[1].second + second[2].second,
+            first[0].second + first[1].second + first[2].second);
   const fs::path kwy = play_minisim_match(dir / "c", {"--policy", "sarsa:" + weights}, 5);
   EXPECT_TRUE(fs::exists(kwy));
   EXPECT_EQ(tables(), second);  // greedy play does not write
@@ -152,14 +184,29 @@ TEST(KeepawayMatch, HandCodedKeepersKeepTheBallOnARealRcssserver) {
   fs::create_directories(dir);
   const int port = ka::test::free_port_triple();
   const std::string p = std::to_string(port);
-  std::vector<std::string> server_args = {
-      "/usr/bin/env", "HOME=" + dir.string(), "RCSS_CONF_DIR=" + dir.string(), rcss, "server::synch_mode=true",
-      "server::keepaway=true", "server::keepaway_start=1", "server::keepaway_logging=true",
-      "server::keepaway_log_dir=" + dir.string(), "server::keepaway_log_fixed=true", "server::keepaway_log_fixed_name=kwy",
-      "server::half_time=-1", "server::use_offside=false", "server::forbid_kick_off_offside=false",
-      "server::drop_ball_time=0", "server::stamina_inc_max=3500", "server::synch_offset=80", "server::visible_angle=360",
-      "server::game_logging=false", "server::text_logging=false", "server::port=" + p,
-      "server::coach_port=" + std::to_string(port + 1), "server::olcoach_port=" + std::to_string(port + 2)};
+  std::vector<std::string> server_args = {"/usr/bin/env",
+                                          "HOME=" + dir.string(),
+                                          "RCSS_CONF_DIR=" + dir.string(),
+                                          rcss,
+                                          "server::synch_mode=true",
+                                          "server::keepaway=true",
+                                          "server::keepaway_start=1",
+                                          "server::keepaway_logging=true",
+                                          "server::keepaway_log_dir=" + dir.string(),
+                                          "server::keepaway_log_fixed=true",
+                                          "server::keepaway_log_fixed_name=kwy",
+                                          "server::half_time=-1",
+                                          "server::use_offside=false",
+                                          "server::forbid_kick_off_offside=false",
+                                          "server::drop_ball_time=0",
+                                          "server::stamina_inc_max=3500",
+                                          "server::synch_offset=80",
+                                          "server::visible_angle=360",
+                                          "server::game_logging=false",
+                                          "server::text_logging=false",
+                                          "server::port=" + p,
+                                          "server::coach_port=" + std::to_string(port + 1),
+                                          "server::olcoach_port=" + std::to_string(port + 2)};
   auto server = std::make_unique<ChildProcess>(server_args, dir / "rcssserver.log", dir);
   ASSERT_TRUE(ka::test::wait_udp_ports_bound(port, 3, std::chrono::seconds(20))) << slurp(dir / "rcssserver.log");
   std::vector<std::unique_ptr<ChildProcess>> players;
@@ -179,8 +226,8 @@ TEST(KeepawayMatch, HandCodedKeepersKeepTheBallOnARealRcssserver) {
   for (int waited_s = 0; waited_s < 120; ++waited_s) {
     durations = kwy_durations(dir / "kwy.kwy");
     if (static_cast<int>(durations.size()) >= kEpisodes) break;
-    ASSERT_FALSE(server->wait_for(std::chrono::milliseconds(1000)).has_value())
-        << "rcssserver ended early; its log:\n" << slurp(dir / "rcssserver.log");
+    ASSERT_FALSE(server->wait_for(std::chrono::milliseconds(1000)).has_value()) << "rcssserver ended early; its log:\n"
+                                                                                << slurp(dir / "rcssserver.log");
   }
   server->stop();
   ASSERT_GE(static_cast<int>(durations.size()), kEpisodes) << "rcssserver played too few episodes in 120 s";

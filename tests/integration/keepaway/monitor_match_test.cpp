@@ -81,17 +81,32 @@ std::vector<std::string> play(const fs::path& dir, std::uint64_t seed, int episo
   fs::create_directories(dir);
   const int port = ka::test::free_port_triple();
   const std::string p = std::to_string(port);
-  auto server = std::make_unique<ChildProcess>(
-      std::vector<std::string>{bin + "/minisim", "server::synch_mode=true", "server::keepaway=true", "server::keepaway_start=2",
-                               "server::keepaway_logging=true", "server::keepaway_log_dir=" + dir.string(),
-                               "server::keepaway_log_fixed=true", "server::keepaway_log_fixed_name=kwy",
-                               "server::half_time=-1", "server::use_offside=false", "server::forbid_kick_off_offside=false",
-                               "server::drop_ball_time=0", "server::stamina_inc_max=3500", "server::synch_offset=80",
-                               "server::visible_angle=360", "server::game_logging=false", "server::text_logging=false",
-                               "server::port=" + p, "server::coach_port=" + std::to_string(port + 1),
-                               "server::olcoach_port=" + std::to_string(port + 2), "--max-episodes", std::to_string(episodes),
-                               "--seed", std::to_string(seed)},
-      dir / "minisim.log");
+  auto server =
+      std::make_unique<ChildProcess>(std::vector<std::string>{bin + "/minisim",
+                                                              "server::synch_mode=true",
+                                                              "server::keepaway=true",
+                                                              "server::keepaway_start=2",
+                                                              "server::keepaway_logging=true",
+                                                              "server::keepaway_log_dir=" + dir.string(),
+                                                              "server::keepaway_log_fixed=true",
+                                                              "server::keepaway_log_fixed_name=kwy",
+                                                              "server::half_time=-1",
+                                                              "server::use_offside=false",
+                                                              "server::forbid_kick_off_offside=false",
+                                                              "server::drop_ball_time=0",
+                                                              "server::stamina_inc_max=3500",
+                                                              "server::synch_offset=80",
+                                                              "server::visible_angle=360",
+                                                              "server::game_logging=false",
+                                                              "server::text_logging=false",
+                                                              "server::port=" + p,
+                                                              "server::coach_port=" + std::to_string(port + 1),
+                                                              "server::olcoach_port=" + std::to_string(port + 2),
+                                                              "--max-episodes",
+                                                              std::to_string(episodes),
+                                                              "--seed",
+                                                              std::to_string(seed)},
+                                     dir / "minisim.log");
   EXPECT_TRUE(ka::test::wait_udp_ports_bound(port, 3, std::chrono::seconds(20)));
   std::vector<std::unique_ptr<TestMonitor>> monitors;
   for (std::size_t i = 0; i < versions.size(); ++i) {
@@ -100,9 +115,19 @@ std::vector<std::string> play(const fs::path& dir, std::uint64_t seed, int episo
   const auto gaps = keepaway::join_gaps(seed, 4);
   std::vector<std::unique_ptr<ChildProcess>> players;
   for (int j = 0; j < 5; ++j) {
-    std::vector<std::string> argv{bin + "/keepaway_player", "--role", j < 3 ? "keeper" : "taker", "--port", p, "--team",
-                                  j < 3 ? "keepers" : "takers", "--seed", std::to_string(seed * 100 + j + 1),
-                                  "--server-timeout-ms", "3000", "--log-level", "warn"};
+    std::vector<std::string> argv{bin + "/keepaway_player",
+                                  "--role",
+                                  j < 3 ? "keeper" : "taker",
+                                  "--port",
+                                  p,
+                                  "--team",
+                                  j < 3 ? "keepers" : "takers",
+                                  "--seed",
+                                  std::to_string(seed * 100 + j + 1),
+                                  "--server-timeout-ms",
+                                  "3000",
+                                  "--log-level",
+                                  "warn"};
     if (j > 0) argv.insert(argv.end(), {"--join-after", (dir / ("join." + std::to_string(j))).string()});
     if (j < 4) {
       argv.insert(argv.end(), {"--signal-join", (dir / ("join." + std::to_string(j + 1))).string() + ":" +

@@ -12,7 +12,6 @@
 
 namespace {
 
-
 using PlayerRun = ka::test::ProgramRun;
 
 PlayerRun player(const std::vector<std::string>& args) {
@@ -35,14 +34,14 @@ TEST(KeepawayPlayerCli, PrintsTheJoinGapsOfASeed) {
 TEST(KeepawayPlayerCli, BadValuesAreNamedAndExitTwo) {
   EXPECT_EQ(player({"--help"}).status, 0);
   for (const auto& bad : std::vector<std::vector<std::string>>{{"--max-cycles", "-7"},
-                                                                {"--signal-join", "file"},
-                                                                {"--signal-join", "file:0"},
-                                                                {"--role", "goalie"},
-                                                                {"--log-level", "loud"},
-                                                                {"--policy", "nn:/nonexistent.json"},
-                                                                {"--policy", "sarsa:/nonexistent.json"},
-                                                                {"--learn", "--policy=hand"},
-                                                                {"--save-every", "0"}}) {
+                                                               {"--signal-join", "file"},
+                                                               {"--signal-join", "file:0"},
+                                                               {"--role", "goalie"},
+                                                               {"--log-level", "loud"},
+                                                               {"--policy", "nn:/nonexistent.json"},
+                                                               {"--policy", "sarsa:/nonexistent.json"},
+                                                               {"--learn", "--policy=hand"},
+                                                               {"--save-every", "0"}}) {
     const PlayerRun r = player(bad);
     EXPECT_EQ(r.status, 2) << bad[0] << " " << bad[1] << ": " << r.output;
     EXPECT_NE(r.output.find(bad[0]), std::string::npos) << r.output;

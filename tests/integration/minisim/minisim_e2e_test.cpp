@@ -22,13 +22,23 @@ const fs::path kTranscripts = fs::path(KA_TEST_DATA_DIR) / "transcripts" / "rcss
 /// A running minisim on free ports with the transcripts' keepaway settings plus `extra` arguments.
 struct Minisim {
   explicit Minisim(std::vector<std::string> extra = {}, bool synch = true) : port(ka::test::free_port_triple()) {
-    std::vector<std::string> args = {
-        kMinisim, std::string("server::synch_mode=") + (synch ? "true" : "false"), "server::keepaway=true",
-        "server::keepaway_start=-1", "server::keepaway_log_dir=./logs", "server::keepaway_log_fixed=true",
-        "server::keepaway_log_fixed_name=kwy", "server::half_time=-1", "server::use_offside=false",
-        "server::forbid_kick_off_offside=false", "server::drop_ball_time=0", "server::coach_w_referee=true",
-        "server::text_logging=false", "server::game_logging=false", "server::port=" + std::to_string(port),
-        "server::coach_port=" + std::to_string(port + 1), "server::olcoach_port=" + std::to_string(port + 2)};
+    std::vector<std::string> args = {kMinisim,
+                                     std::string("server::synch_mode=") + (synch ? "true" : "false"),
+                                     "server::keepaway=true",
+                                     "server::keepaway_start=-1",
+                                     "server::keepaway_log_dir=./logs",
+                                     "server::keepaway_log_fixed=true",
+                                     "server::keepaway_log_fixed_name=kwy",
+                                     "server::half_time=-1",
+                                     "server::use_offside=false",
+                                     "server::forbid_kick_off_offside=false",
+                                     "server::drop_ball_time=0",
+                                     "server::coach_w_referee=true",
+                                     "server::text_logging=false",
+                                     "server::game_logging=false",
+                                     "server::port=" + std::to_string(port),
+                                     "server::coach_port=" + std::to_string(port + 1),
+                                     "server::olcoach_port=" + std::to_string(port + 2)};
     args.insert(args.end(), extra.begin(), extra.end());
     process.emplace(args, dir.path() / "minisim.log", dir.path());
     // Wait until its three ports are bound. (Not with a probe client: in synchronous mode minisim, as rcssserver,
@@ -264,13 +274,14 @@ TEST(Minisim, CommandLineErrors) {
   }
   // a port in use: start one server, then another on the same ports
   Minisim first;
-  ChildProcess second({kMinisim, "server::port=" + std::to_string(first.port),
-                       "server::coach_port=" + std::to_string(first.port + 1),
-                       "server::olcoach_port=" + std::to_string(first.port + 2)},
-                      dir.path() / "second.txt", dir.path());
+  ChildProcess second(
+      {kMinisim, "server::port=" + std::to_string(first.port), "server::coach_port=" + std::to_string(first.port + 1),
+       "server::olcoach_port=" + std::to_string(first.port + 2)},
+      dir.path() / "second.txt", dir.path());
   EXPECT_EQ(second.wait_for(std::chrono::seconds(10)), 1);
   bool named = false;
-  for (auto& l : ka::test::read_lines(dir.path() / "second.txt")) named = named || l.find(std::to_string(first.port)) != std::string::npos;
+  for (auto& l : ka::test::read_lines(dir.path() / "second.txt"))
+    named = named || l.find(std::to_string(first.port)) != std::string::npos;
   EXPECT_TRUE(named);
 }
 
@@ -279,9 +290,9 @@ TEST(Minisim, GameLogDirectoryThatCannotBeCreatedExitsWith1) {
   std::ofstream(dir.path() / "file") << "not a directory";
   const std::string bad = (dir.path() / "file" / "logs").string();
   const int port = ka::test::free_port_triple();
-  ChildProcess p({kMinisim, "server::game_logging=true", "server::game_log_dir=" + bad, "server::keepaway_logging=false",
-                  "server::port=" + std::to_string(port), "server::coach_port=" + std::to_string(port + 1),
-                  "server::olcoach_port=" + std::to_string(port + 2)},
+  ChildProcess p({kMinisim, "server::game_logging=true", "server::game_log_dir=" + bad,
+                  "server::keepaway_logging=false", "server::port=" + std::to_string(port),
+                  "server::coach_port=" + std::to_string(port + 1), "server::olcoach_port=" + std::to_string(port + 2)},
                  dir.path() / "out.txt", dir.path());
   EXPECT_EQ(p.wait_for(std::chrono::seconds(10)), 1);
   const std::string out = ka::test::slurp(dir.path() / "out.txt");

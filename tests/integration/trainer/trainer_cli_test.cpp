@@ -6,8 +6,8 @@
 
 #include <algorithm>
 #include <cctype>
-#include <cstdlib>
 #include <chrono>
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
@@ -73,13 +73,42 @@ class TrainerCli : public ::testing::Test {
   }
   std::string output(const std::string& name = "trainer") const { return slurp(root_ / (name + ".out")); }
   /// A short run on the fake server: population 6, 2 generations (or `small`: population 2, 1 generation).
-  std::vector<std::string> fake_server_run(const fs::path& out, const std::string& mode,
-                                           const std::string& delay = "0", bool small = false) const {
-    return {"--out", out.string(), "--evaluator", "process", "--seed", "3", "--population", small ? "2" : "6", "--generations",
-            small ? "1" : "2", "--nb", "2", "--nd", "1", "--na", "2", "--best-list", small ? "1" : "2", "--jobs",
-            "2", "--server-cmd", kFakes + "/fake_server.sh --mode " + mode + " --delay " + delay, "--player-cmd",
-            kFakes + "/fake_player.sh", "--connect-wait", "gap", "--kickoff", "server", "--launch-gap-ms", "0",
-            "--match-timeout", mode.find("hang") != std::string::npos ? "1" : "30", "--plot-script", KA_PLOT_SCRIPT};
+  std::vector<std::string> fake_server_run(const fs::path& out, const std::string& mode, const std::string& delay = "0",
+                                           bool small = false) const {
+    return {"--out",
+            out.string(),
+            "--evaluator",
+            "process",
+            "--seed",
+            "3",
+            "--population",
+            small ? "2" : "6",
+            "--generations",
+            small ? "1" : "2",
+            "--nb",
+            "2",
+            "--nd",
+            "1",
+            "--na",
+            "2",
+            "--best-list",
+            small ? "1" : "2",
+            "--jobs",
+            "2",
+            "--server-cmd",
+            kFakes + "/fake_server.sh --mode " + mode + " --delay " + delay,
+            "--player-cmd",
+            kFakes + "/fake_player.sh",
+            "--connect-wait",
+            "gap",
+            "--kickoff",
+            "server",
+            "--launch-gap-ms",
+            "0",
+            "--match-timeout",
+            mode.find("hang") != std::string::npos ? "1" : "30",
+            "--plot-script",
+            KA_PLOT_SCRIPT};
   }
   fs::path root_;
 };
@@ -99,7 +128,8 @@ TEST_F(TrainerCli, HelpAndUsageErrors) {
   EXPECT_EQ(run({"--out", (root_ / "x").string(), "--evaluator", "process", "--rcssserver", "--kickoff", "held"}), 2);
   EXPECT_NE(output().find("--kickoff held needs minisim"), std::string::npos) << output();
   EXPECT_EQ(run({"--out", (root_ / "x").string(), "--evaluator", "process", "--join-cycles", "many"}), 2);
-  EXPECT_NE(output().find("--join-cycles: 'many' is neither 'seeded' nor a number of cycles 0..1000"), std::string::npos)
+  EXPECT_NE(output().find("--join-cycles: 'many' is neither 'seeded' nor a number of cycles 0..1000"),
+            std::string::npos)
       << output();
   EXPECT_EQ(run({"--out", (root_ / "x").string(), "--mutation-distribution", "uniform"}), 2);
   EXPECT_NE(output().find("allowed: gaussian, cauchy"), std::string::npos) << output();
@@ -115,9 +145,28 @@ TEST_F(TrainerCli, HelpAndUsageErrors) {
 
 TEST_F(TrainerCli, ASharedNetworkRunWritesOneNetworkForEveryKeeper) {
   const fs::path out = root_ / "shared";
-  const std::vector<std::string> common{"--seed", "5", "--biases", "--shared-network", "--population", "4",
-                                        "--generations", "1", "--nb", "2", "--nd", "1", "--na", "2", "--best-list", "2",
-                                        "--jobs", "2", "--mutation-distribution", "cauchy", "--plot-script", ""};
+  const std::vector<std::string> common{"--seed",
+                                        "5",
+                                        "--biases",
+                                        "--shared-network",
+                                        "--population",
+                                        "4",
+                                        "--generations",
+                                        "1",
+                                        "--nb",
+                                        "2",
+                                        "--nd",
+                                        "1",
+                                        "--na",
+                                        "2",
+                                        "--best-list",
+                                        "2",
+                                        "--jobs",
+                                        "2",
+                                        "--mutation-distribution",
+                                        "cauchy",
+                                        "--plot-script",
+                                        ""};
   std::vector<std::string> args{"--out", out.string()};
   args.insert(args.end(), common.begin(), common.end());
   ASSERT_EQ(run(args), 0) << output();
@@ -169,9 +218,36 @@ TEST_F(TrainerCli, EndToEndOnMinisim) {
   GTEST_SKIP() << "minisim and keepaway_player are not built";
 #else
   const fs::path out = root_ / "run";
-  ASSERT_EQ(run({"--out", out.string(), "--evaluator", "process", "--seed", "4", "--population", "6", "--generations", "2", "--nb", "2",
-                 "--nd", "1", "--na", "2", "--best-list", "2", "--jobs", "2", "--match-timeout", "60",
-                 "--final-episodes", "10", "--final-matches", "2", "--final-rcssserver", "", "--plot-script", KA_PLOT_SCRIPT}),
+  ASSERT_EQ(run({"--out",
+                 out.string(),
+                 "--evaluator",
+                 "process",
+                 "--seed",
+                 "4",
+                 "--population",
+                 "6",
+                 "--generations",
+                 "2",
+                 "--nb",
+                 "2",
+                 "--nd",
+                 "1",
+                 "--na",
+                 "2",
+                 "--best-list",
+                 "2",
+                 "--jobs",
+                 "2",
+                 "--match-timeout",
+                 "60",
+                 "--final-episodes",
+                 "10",
+                 "--final-matches",
+                 "2",
+                 "--final-rcssserver",
+                 "",
+                 "--plot-script",
+                 KA_PLOT_SCRIPT}),
             0)
       << output();
   const auto result = nlohmann::json::parse(slurp(out / "result.json"));
@@ -202,10 +278,41 @@ TEST_F(TrainerCli, ShortRunOnRcssserverCheckpointsAndResumes) {
   const char* rcss = std::getenv("RCSSSERVER");
   if (rcss == nullptr || *rcss == '\0') GTEST_SKIP() << "RCSSSERVER is not set: no real rcssserver to train on";
   const fs::path out = root_ / "run";
-  ASSERT_EQ(run({"--out", out.string(), "--evaluator", "process", "--rcssserver", "--server-cmd", rcss, "--seed", "5",
-                 "--population", "4", "--generations", "2", "--nb", "2", "--nd", "1", "--na", "2", "--best-list", "2",
-                 "--jobs", "2", "--match-timeout", "60", "--stop-after-generation", "1", "--final-episodes", "6",
-                 "--final-matches", "1", "--final-rcssserver", rcss, "--plot-script", KA_PLOT_SCRIPT},
+  ASSERT_EQ(run({"--out",
+                 out.string(),
+                 "--evaluator",
+                 "process",
+                 "--rcssserver",
+                 "--server-cmd",
+                 rcss,
+                 "--seed",
+                 "5",
+                 "--population",
+                 "4",
+                 "--generations",
+                 "2",
+                 "--nb",
+                 "2",
+                 "--nd",
+                 "1",
+                 "--na",
+                 "2",
+                 "--best-list",
+                 "2",
+                 "--jobs",
+                 "2",
+                 "--match-timeout",
+                 "60",
+                 "--stop-after-generation",
+                 "1",
+                 "--final-episodes",
+                 "6",
+                 "--final-matches",
+                 "1",
+                 "--final-rcssserver",
+                 rcss,
+                 "--plot-script",
+                 KA_PLOT_SCRIPT},
                 "part"),
             0)
       << output("part");
@@ -216,7 +323,7 @@ TEST_F(TrainerCli, ShortRunOnRcssserverCheckpointsAndResumes) {
   EXPECT_GT(result.at("best_fitness").get<double>(), 0.0);
   EXPECT_NO_THROW(keepaway::load_policy_file(out / "best_policy.json"));
   const std::string csv = slurp(out / "generations.csv");
-  EXPECT_EQ(std::count(csv.begin(), csv.end(), '\n'), 1 + 3) << csv;  // header, generations 0..2
+  EXPECT_EQ(std::count(csv.begin(), csv.end(), '\n'), 1 + 3) << csv;                 // header, generations 0..2
   EXPECT_NE(slurp(out / "checkpoint.json").find("\"trainer\""), std::string::npos);  // rcssserver's kick-off
   const auto& bench = result.at("benchmark");  // kept through the resume, on both servers
   ASSERT_EQ(bench.size(), 2u) << bench.dump();
@@ -227,9 +334,9 @@ TEST_F(TrainerCli, ShortRunOnRcssserverCheckpointsAndResumes) {
 }
 
 TEST_F(TrainerCli, StopAndResumeGiveTheUninterruptedRun) {
-  const std::vector<std::string> common{"--evaluator", "fake", "--seed", "17", "--population", "10",
-                                        "--generations", "5", "--nb", "4", "--nd", "2", "--na", "5",
-                                        "--best-list", "3", "--plot-script", ""};
+  const std::vector<std::string> common{"--evaluator",   "fake", "--seed",      "17", "--population",  "10",
+                                        "--generations", "5",    "--nb",        "4",  "--nd",          "2",
+                                        "--na",          "5",    "--best-list", "3",  "--plot-script", ""};
   std::vector<std::string> full{"--out", (root_ / "full").string()};
   full.insert(full.end(), common.begin(), common.end());
   ASSERT_EQ(run(full, "full"), 0) << output("full");
@@ -284,7 +391,8 @@ TEST_F(TrainerCli, KilledDuringARunResumesToTheSameResult) {
 }
 
 TEST_F(TrainerCli, CrashAndHangAreRetriedOnceThenStopTheRun) {
-  ASSERT_EQ(run(fake_server_run(root_ / "crash_once", "crash-once", "0", true), "crash_once"), 0) << output("crash_once");
+  ASSERT_EQ(run(fake_server_run(root_ / "crash_once", "crash-once", "0", true), "crash_once"), 0)
+      << output("crash_once");
   EXPECT_NE(output("crash_once").find("retrying once"), std::string::npos);
   ASSERT_EQ(run(fake_server_run(root_ / "hang_once", "hang-once", "0", true), "hang_once"), 0) << output("hang_once");
   EXPECT_NE(output("hang_once").find("timed out"), std::string::npos);

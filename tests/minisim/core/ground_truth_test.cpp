@@ -40,8 +40,8 @@ std::map<int, Global> read_globals() {
       char team[32] = {};
       int unum = 0;
       GlobalPlayer p;
-      if (std::sscanf(line.c_str() + at, "((p \"%31[^\"]\" %d) %lf %lf %lf %lf %lf %lf", team, &unum, &p.pos.x, &p.pos.y,
-                      &p.vel.x, &p.vel.y, &p.body, &p.neck) == 8)
+      if (std::sscanf(line.c_str() + at, "((p \"%31[^\"]\" %d) %lf %lf %lf %lf %lf %lf", team, &unum, &p.pos.x,
+                      &p.pos.y, &p.vel.x, &p.vel.y, &p.body, &p.neck) == 8)
         g.players[{std::string(team) == "Keepers" ? 0 : 1, unum}] = p;
     }
     out[t] = g;  // the last see_global of a cycle wins
@@ -65,10 +65,14 @@ std::map<int, std::vector<PlayerCommand>> read_sent(const std::string& file) {
     if (n < 2) continue;
     const std::string cmd_name = name;
     if (n == 2) b = 0.0;
-    if (cmd_name == "turn") out[t].push_back(cmd::Turn{a});
-    else if (cmd_name == "dash") out[t].push_back(cmd::Dash{a, b});
-    else if (cmd_name == "kick") out[t].push_back(cmd::Kick{a, b});
-    else if (cmd_name == "turn_neck") out[t].push_back(cmd::TurnNeck{a});
+    if (cmd_name == "turn")
+      out[t].push_back(cmd::Turn{a});
+    else if (cmd_name == "dash")
+      out[t].push_back(cmd::Dash{a, b});
+    else if (cmd_name == "kick")
+      out[t].push_back(cmd::Kick{a, b});
+    else if (cmd_name == "turn_neck")
+      out[t].push_back(cmd::TurnNeck{a});
   }
   return out;
 }
@@ -150,8 +154,10 @@ TEST(GroundTruth, OneStepPredictionsMatchRcssserverWithinItsNoise) {
     const WorldState& s = sim.state();
     if (const auto st = stamina.find(t + 1); st != stamina.end()) {
       ++stamina_checks;
-      if (std::fabs(s.players[0].stamina - st->second) <= 1e-4 * st->second + 0.5) ++stamina_ok;
-      else if (std::getenv("KA_GT_DEBUG")) std::printf("t=%d sim=%g server=%g\n", t + 1, s.players[0].stamina, st->second);
+      if (std::fabs(s.players[0].stamina - st->second) <= 1e-4 * st->second + 0.5)
+        ++stamina_ok;
+      else if (std::getenv("KA_GT_DEBUG"))
+        std::printf("t=%d sim=%g server=%g\n", t + 1, s.players[0].stamina, st->second);
     }
     auto near_anything = [&](Vec2 pos, double r) {
       for (const auto& [key, p] : g1.players)

@@ -65,11 +65,11 @@ const char* body_name(Body b) {
 
 /// One compared quantity of one step: |minisim - rcssserver| per axis (the larger one) against its noise bound.
 struct Residual {
-  int time = 0;              ///< T (the step T -> T+1)
-  std::string who;           ///< "b" or "l 1"
-  std::string quantity;      ///< pos, vel, body, neck
-  std::string situation;     ///< e.g. "ball kick1", "player dash", "body turn moving"
-  bool collision = false;    ///< rcssserver or minisim resolved a collision involving it
+  int time = 0;            ///< T (the step T -> T+1)
+  std::string who;         ///< "b" or "l 1"
+  std::string quantity;    ///< pos, vel, body, neck
+  std::string situation;   ///< e.g. "ball kick1", "player dash", "body turn moving"
+  bool collision = false;  ///< rcssserver or minisim resolved a collision involving it
   double value = 0.0, bound = 0.0;
   bool within() const { return value <= bound; }
 };
@@ -77,16 +77,16 @@ struct Residual {
 /// Summary of a replay.
 struct Replay {
   std::vector<Residual> residuals;
-  int steps = 0;             ///< steps compared
-  int skipped_resets = 0;    ///< T+1 was a keepaway reset
+  int steps = 0;           ///< steps compared
+  int skipped_resets = 0;  ///< T+1 was a keepaway reset
   int kicks = 0, double_kicks = 0, dashes = 0, turns = 0, turns_moving = 0;
   int ball_collisions = 0, player_collisions = 0;  ///< steps with a ball collision; players marked collided
-  int collision_steps = 0;   ///< steps with any collision (rcssserver's or minisim's)
-  int multi_collision_steps = 0;  ///< steps where rcssserver marked three or more objects collided
-  int collision_flips = 0;   ///< players that collided on one server only (the noise decided)
-  int collisions_decided_by_rounding = 0;  ///< collision steps reproduced only from positions moved within rounding
+  int collision_steps = 0;                         ///< steps with any collision (rcssserver's or minisim's)
+  int multi_collision_steps = 0;                   ///< steps where rcssserver marked three or more objects collided
+  int collision_flips = 0;                         ///< players that collided on one server only (the noise decided)
+  int collisions_decided_by_rounding = 0;     ///< collision steps reproduced only from positions moved within rounding
   std::vector<std::string> count_mismatches;  ///< body commands minisim executed differently from rcssserver
-  std::vector<std::string> collision_mark_mismatches;  ///< rcssserver's collision marks not reproduced
+  std::vector<std::string> collision_mark_mismatches;        ///< rcssserver's collision marks not reproduced
   std::vector<double> noise_ratio_ball, noise_ratio_player;  ///< |residual| / (rand |v'|), free moves
 };
 
@@ -413,10 +413,10 @@ class PhysicsReplay {
       if (b && (b->state & 0xC00u)) ++players_hit;
     }
     const int objects = (ball_hits > 0 ? 1 : 0) + players_hit;
-    const std::string kind = objects < 2      ? "collision minisim only"
-                             : objects >= 3   ? "collision multi"
-                             : ball_hits > 0  ? "collision ball-player"
-                                              : "collision player-player";
+    const std::string kind = objects < 2     ? "collision minisim only"
+                             : objects >= 3  ? "collision multi"
+                             : ball_hits > 0 ? "collision ball-player"
+                                             : "collision player-player";
     if (objects >= 3) ++r.multi_collision_steps;
     add(r, t, "b", "pos", kind, true, axis_max(w.ball.pos - next.ball_pos), bound_of(n));
     add(r, t, "b", "vel", kind, true, axis_max(w.ball.vel - next.ball_vel), 2.0 * kPosQuant);
@@ -456,14 +456,16 @@ void print_summary(const Replay& r) {
     if (!x.within()) ++out;
     worst = std::max(worst, x.bound > 0 ? x.value / x.bound : 0.0);
   }
-  std::printf("physics replay: %d steps, %d resets skipped, %d kicks (%d cycles with 2+), %d dashes, "
-              "%d turns (%d moving), %d ball and %d player collisions\n",
-              r.steps, r.skipped_resets, r.kicks, r.double_kicks, r.dashes, r.turns, r.turns_moving, r.ball_collisions,
-              r.player_collisions);
-  std::printf("%d steps with collisions (%d of 3+ objects; %d reproduced only within the log's rounding), %d players "
-              "collided on one server only (noise), %zu collision marks differ\n",
-              r.collision_steps, r.multi_collision_steps, r.collisions_decided_by_rounding, r.collision_flips,
-              r.collision_mark_mismatches.size());
+  std::printf(
+      "physics replay: %d steps, %d resets skipped, %d kicks (%d cycles with 2+), %d dashes, "
+      "%d turns (%d moving), %d ball and %d player collisions\n",
+      r.steps, r.skipped_resets, r.kicks, r.double_kicks, r.dashes, r.turns, r.turns_moving, r.ball_collisions,
+      r.player_collisions);
+  std::printf(
+      "%d steps with collisions (%d of 3+ objects; %d reproduced only within the log's rounding), %d players "
+      "collided on one server only (noise), %zu collision marks differ\n",
+      r.collision_steps, r.multi_collision_steps, r.collisions_decided_by_rounding, r.collision_flips,
+      r.collision_mark_mismatches.size());
   auto stats = [](const char* what, const std::vector<double>& v) {
     if (v.empty()) return;
     double sum = 0.0, worst = 0.0;

@@ -87,8 +87,8 @@ TEST_F(PhysicsTest, DashAcceleratesByPowerTimesDashPowerRateAndCostsStamina) {
   sim.set_state(w);
   step(sim, id, cmd::Dash{100.0, 0.0});
   const PlayerState& p = sim.state().players[id];
-  EXPECT_NEAR(p.pos.x, 0.6, 1e-9);          // 100 * 0.006 * effort 1
-  EXPECT_NEAR(p.vel.x, 0.6 * 0.4, 1e-9);    // player_decay 0.4
+  EXPECT_NEAR(p.pos.x, 0.6, 1e-9);        // 100 * 0.006 * effort 1
+  EXPECT_NEAR(p.vel.x, 0.6 * 0.4, 1e-9);  // player_decay 0.4
   EXPECT_NEAR(p.stamina, 8000.0 - 100.0 + 45.0, 1e-9);
   EXPECT_EQ(sim.body_sensation(id).dash_count, 1);
 }
@@ -230,8 +230,7 @@ TEST_F(PhysicsTest, TurnIsReducedBySpeedTimesInertiaMoment) {
   step(sim, id, cmd::Turn{90.0});  // before_kick_off: nothing moves
   EXPECT_NEAR(sim.state().players[id].body_deg, 90.0 / (1.0 + 5.0 * 0.5), 1e-9);
   step(sim, id, cmd::Turn{400.0});  // clamped to maxmoment 180
-  EXPECT_NEAR(sim.state().players[id].body_deg,
-              rcss::protocol::normalize_deg(90.0 / 3.5 + 180.0 / 3.5), 1e-9);
+  EXPECT_NEAR(sim.state().players[id].body_deg, rcss::protocol::normalize_deg(90.0 / 3.5 + 180.0 / 3.5), 1e-9);
 }
 
 TEST_F(PhysicsTest, TurnNoiseIsWithinPlayerRand) {

@@ -12,7 +12,8 @@ TEST(Simulation, OnlyTheFirstBodyCommandOfACycleIsExecuted) {
   const MatchParams mp = make_params(true);
   Simulation sim(mp, 1);
   const PlayerId id = sim.add_player(Side::kLeft, "A");
-  std::vector<PlayerCommands> cmds{{id, {cmd::Turn{30.0}, cmd::Turn{60.0}, cmd::Dash{100.0, 0.0}, cmd::TurnNeck{10.0}}}};
+  std::vector<PlayerCommands> cmds{
+      {id, {cmd::Turn{30.0}, cmd::Turn{60.0}, cmd::Dash{100.0, 0.0}, cmd::TurnNeck{10.0}}}};
   sim.step(cmds);
   const BodySensation b = sim.body_sensation(id);
   EXPECT_EQ(b.turn_count, 1);

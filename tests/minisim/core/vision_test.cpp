@@ -15,9 +15,7 @@ namespace {
 using test::make_params;
 
 /// The manual's formula: d' = Quantize(exp(Quantize(ln(d), q)), 0.1).
-double manual_quant(double d, double q) {
-  return std::rint(std::exp(std::rint(std::log(d) / q) * q) / 0.1) * 0.1;
-}
+double manual_quant(double d, double q) { return std::rint(std::exp(std::rint(std::log(d) / q) * q) / 0.1) * 0.1; }
 
 struct VisionFixture : ::testing::Test {
   MatchParams mp = make_params(true);
@@ -177,9 +175,10 @@ TEST(VisionTiming, SeePeriodsFollowViewWidthAndQuality) {
     ViewQuality q;
     int expected;
   };
-  for (const Case c : {Case{ViewWidth::kNormal, ViewQuality::kHigh, 20}, Case{ViewWidth::kNarrow, ViewQuality::kHigh, 40},
-                       Case{ViewWidth::kWide, ViewQuality::kHigh, 10}, Case{ViewWidth::kNormal, ViewQuality::kLow, 40},
-                       Case{ViewWidth::kWide, ViewQuality::kLow, 20}}) {
+  for (const Case c :
+       {Case{ViewWidth::kNormal, ViewQuality::kHigh, 20}, Case{ViewWidth::kNarrow, ViewQuality::kHigh, 40},
+        Case{ViewWidth::kWide, ViewQuality::kHigh, 10}, Case{ViewWidth::kNormal, ViewQuality::kLow, 40},
+        Case{ViewWidth::kWide, ViewQuality::kLow, 20}}) {
     Simulation sim(mp, 1);
     const PlayerId id = sim.add_player(Side::kLeft, "A");
     std::vector<PlayerCommands> cmds{{id, {cmd::ChangeView{c.w, c.q}}}};

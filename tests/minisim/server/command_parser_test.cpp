@@ -34,11 +34,32 @@ TEST(CommandParser, SeveralPlayerCommandsInOneDatagram) {
 }
 
 TEST(CommandParser, EveryPlayerCommand) {
-  const char* ok[] = {"(dash 100)", "(turn 30)", "(turn_neck 10)", "(kick 50 0)", "(catch 45)", "(move -10 5)",
-                      "(tackle 50)", "(tackle 50 on)", "(say hello)", "(pointto 10 30)", "(pointto off)",
-                      "(attentionto our 2)", "(attentionto opp 3)", "(attentionto off)", "(change_view wide high)",
-                      "(change_view narrow)", "(change_focus 5 10)", "(sense_body)", "(score)", "(compression 0)",
-                      "(clang (ver 7 8))", "(ear (on our partial))", "(ear (off))", "(synch_see)", "(done)", "(bye)"};
+  const char* ok[] = {"(dash 100)",
+                      "(turn 30)",
+                      "(turn_neck 10)",
+                      "(kick 50 0)",
+                      "(catch 45)",
+                      "(move -10 5)",
+                      "(tackle 50)",
+                      "(tackle 50 on)",
+                      "(say hello)",
+                      "(pointto 10 30)",
+                      "(pointto off)",
+                      "(attentionto our 2)",
+                      "(attentionto opp 3)",
+                      "(attentionto off)",
+                      "(change_view wide high)",
+                      "(change_view narrow)",
+                      "(change_focus 5 10)",
+                      "(sense_body)",
+                      "(score)",
+                      "(compression 0)",
+                      "(clang (ver 7 8))",
+                      "(ear (on our partial))",
+                      "(ear (off))",
+                      "(synch_see)",
+                      "(done)",
+                      "(bye)"};
   for (const char* text : ok) {
     auto r = parse(ClientKind::kPlayer, text);
     EXPECT_EQ(r.commands.size(), 1u) << text;
@@ -52,9 +73,22 @@ TEST(CommandParser, EveryPlayerCommand) {
 }
 
 TEST(CommandParser, MalformedCommandsGetIllegalCommandForm) {
-  const char* bad[] = {"(dash)", "(dash x)", "(dash 1 2 3)", "(turn nan)", "(turn inf)", "(kick 10)", "(move 1)",
-                       "(change_view huge)", "(change_view wide medium)", "(pointto 3)", "(attentionto our 12)",
-                       "(say)", "(tackle 1 maybe)", "(turn 1e999)", "(dash (1))", "(compression 10)"};
+  const char* bad[] = {"(dash)",
+                       "(dash x)",
+                       "(dash 1 2 3)",
+                       "(turn nan)",
+                       "(turn inf)",
+                       "(kick 10)",
+                       "(move 1)",
+                       "(change_view huge)",
+                       "(change_view wide medium)",
+                       "(pointto 3)",
+                       "(attentionto our 12)",
+                       "(say)",
+                       "(tackle 1 maybe)",
+                       "(turn 1e999)",
+                       "(dash (1))",
+                       "(compression 10)"};
   for (const char* text : bad) {
     auto r = parse(ClientKind::kPlayer, text);
     EXPECT_TRUE(r.commands.empty()) << text;

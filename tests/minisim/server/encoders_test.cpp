@@ -53,7 +53,8 @@ TEST(Encoders, SenseBodyCountersAndFocus) {
   b.collided_ball = true;
   std::string out;
   encode_sense_body(b, 15, out);
-  EXPECT_NE(out.find("(sense_body 127 (view_mode high normal) (stamina 7945 1 130555) (speed 0.24 -2)"), std::string::npos);
+  EXPECT_NE(out.find("(sense_body 127 (view_mode high normal) (stamina 7945 1 130555) (speed 0.24 -2)"),
+            std::string::npos);
   EXPECT_NE(out.find("(kick 1)"), std::string::npos);
   EXPECT_NE(out.find("(focus (target r 2) (count 0))"), std::string::npos);
   EXPECT_NE(out.find("(collision (ball))"), std::string::npos);
@@ -104,9 +105,10 @@ TEST(Encoders, SeeObjectForms) {
   s.lines.push_back(VisualLine{1, 60.3, 87});
   std::string out;
   encode_see(s, 15, out);
-  EXPECT_EQ(out,
-            "(see 202 ((f c) 11.1 41 0 0) ((F) 0.6 139) ((b) 2.7 39 0 0) ((p \"Keepers\" 2) 16.4 -9 -0.328 0.5 135 135) "
-            "((p \"Takers\") 40.4 -0) ((p) 60 3 k) ((P) 3 180) ((l r) 60.3 87))");
+  EXPECT_EQ(
+      out,
+      "(see 202 ((f c) 11.1 41 0 0) ((F) 0.6 139) ((b) 2.7 39 0 0) ((p \"Keepers\" 2) 16.4 -9 -0.328 0.5 135 135) "
+      "((p \"Takers\") 40.4 -0) ((p) 60 3 k) ((P) 3 180) ((l r) 60.3 87))");
   out.clear();
   encode_see(s, 12, out);
   EXPECT_EQ(out.find(" k)"), std::string::npos);  // v12 has no kick mark

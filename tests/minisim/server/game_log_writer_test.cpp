@@ -41,14 +41,29 @@ class NullOutbox : public minisim::server::Outbox {
 
 /// The recording's server tokens (scripts/lib_match.sh's ka_classic_server_args, then keepaway_start and game log).
 std::vector<std::string> recording_tokens(const fs::path& dir) {
-  return {"server::synch_mode=true", "server::keepaway=true", "server::keepaway_start=-1",
-          "server::keepaway_logging=true", "server::keepaway_log_dir=" + dir.string(),
-          "server::keepaway_log_fixed=true", "server::keepaway_log_fixed_name=kwy", "server::half_time=-1",
-          "server::use_offside=false", "server::forbid_kick_off_offside=false", "server::drop_ball_time=0",
-          "server::stamina_inc_max=3500", "server::synch_offset=80", "server::visible_angle=360",
-          "server::game_logging=false", "server::text_logging=false", "server::port=34019",
-          "server::coach_port=34020", "server::olcoach_port=34021", "server::keepaway_start=1",
-          "server::game_logging=true", "server::game_log_dir=" + dir.string(), "server::game_log_fixed=true",
+  return {"server::synch_mode=true",
+          "server::keepaway=true",
+          "server::keepaway_start=-1",
+          "server::keepaway_logging=true",
+          "server::keepaway_log_dir=" + dir.string(),
+          "server::keepaway_log_fixed=true",
+          "server::keepaway_log_fixed_name=kwy",
+          "server::half_time=-1",
+          "server::use_offside=false",
+          "server::forbid_kick_off_offside=false",
+          "server::drop_ball_time=0",
+          "server::stamina_inc_max=3500",
+          "server::synch_offset=80",
+          "server::visible_angle=360",
+          "server::game_logging=false",
+          "server::text_logging=false",
+          "server::port=34019",
+          "server::coach_port=34020",
+          "server::olcoach_port=34021",
+          "server::keepaway_start=1",
+          "server::game_logging=true",
+          "server::game_log_dir=" + dir.string(),
+          "server::game_log_fixed=true",
           "server::game_log_fixed_name=rcssserver"};
 }
 
@@ -221,7 +236,9 @@ bool well_formatted(const Field& f) {
   static const std::regex hex(R"(0|0x[1-9a-f][0-9a-f]*)");
   static const std::regex counter(R"(\.c\d+$)");
   const std::string& r = f.role;
-  auto ends = [&](const char* s) { return r.size() >= std::strlen(s) && r.compare(r.size() - std::strlen(s), std::string::npos, s) == 0; };
+  auto ends = [&](const char* s) {
+    return r.size() >= std::strlen(s) && r.compare(r.size() - std::strlen(s), std::string::npos, s) == 0;
+  };
   if (r == "side" || ends(".focus_side")) return f.text == "l" || f.text == "r";
   if (ends(".quality")) return f.text == "h" || f.text == "l";
   if (ends(".state")) return std::regex_match(f.text, hex);
@@ -267,8 +284,8 @@ TEST_F(GameLog, SameHeaderAndKindsOfLinesInTheSameOrder) {
   ASSERT_FALSE(actual.empty());
   EXPECT_EQ(actual.front(), "ULG5");
   EXPECT_EQ(actual.front(), expected.front());
-  const std::vector<std::string> kinds = {"ULG5", "server_param", "player_param", "player_type", "playmode", "team",
-                                          "show", "msg"};
+  const std::vector<std::string> kinds = {"ULG5",     "server_param", "player_param", "player_type",
+                                          "playmode", "team",         "show",         "msg"};
   EXPECT_EQ(kind_sequence(expected), kinds);
   EXPECT_EQ(kind_sequence(actual), kinds);
   EXPECT_EQ(lines_of_kind(actual, "player_type").size(), lines_of_kind(expected, "player_type").size());
@@ -302,13 +319,15 @@ TEST_F(GameLog, ShowLinesFieldByField) {
     for (const auto& line : *set) {
       const auto fields = show_fields(line);
       EXPECT_EQ(roles(fields), reference) << line.substr(0, 120);
-      for (const auto& f : fields) EXPECT_TRUE(well_formatted(f)) << f.role << " = '" << f.text << "' in " << line.substr(0, 60);
+      for (const auto& f : fields)
+        EXPECT_TRUE(well_formatted(f)) << f.role << " = '" << f.text << "' in " << line.substr(0, 60);
     }
   }
   // players that never connected are written identically
   for (int u = 4; u <= 11; ++u) EXPECT_EQ(player_entry(ours.back(), 'l', u), player_entry(theirs.back(), 'l', u));
   for (int u = 3; u <= 11; ++u) EXPECT_EQ(player_entry(ours.back(), 'r', u), player_entry(theirs.back(), 'r', u));
-  EXPECT_EQ(player_entry(ours.back(), 'l', 4), "((l 4) 0 0 -12 -37 0 0 0 0 (v h 360) (s 8000 1 1 130600) (c 0 0 0 0 0 0 0 0 0 0 0))");
+  EXPECT_EQ(player_entry(ours.back(), 'l', 4),
+            "((l 4) 0 0 -12 -37 0 0 0 0 (v h 360) (s 8000 1 1 130600) (c 0 0 0 0 0 0 0 0 0 0 0))");
   // connected players stand (0x1) with the flags of the cycle: kicks (0x2), missed kicks (0x4), collisions
   std::map<std::string, int> states;
   for (const auto& line : ours)
@@ -415,7 +434,8 @@ TEST(GameLogWriter, BadDirectoryIsAnErrorNamingThePathAndTheFlag) {
   }
   // a fixed name that is a directory cannot be opened either
   fs::create_directories(dir.path() / "d" / "rcssserver.rcg");
-  const MatchParams p2 = build_params({"server::game_log_dir=" + (dir.path() / "d").string(), "server::game_log_fixed=true"});
+  const MatchParams p2 =
+      build_params({"server::game_log_dir=" + (dir.path() / "d").string(), "server::game_log_fixed=true"});
   EXPECT_THROW(GameLogWriter::open(p2, fixed_time()), std::runtime_error);
 }
 
@@ -427,7 +447,8 @@ TEST(GameLogWriter, VersionsOtherThanTheTextOnesAreRefused) {
       GameLogWriter writer(out, params, fixed_time());
       ADD_FAILURE() << "version " << v << " accepted";
     } catch (const std::invalid_argument& e) {
-      EXPECT_NE(std::string(e.what()).find("server::game_log_version=" + std::string(v)), std::string::npos) << e.what();
+      EXPECT_NE(std::string(e.what()).find("server::game_log_version=" + std::string(v)), std::string::npos)
+          << e.what();
     }
   }
 }

@@ -150,11 +150,13 @@ TEST(Monitor, VersionFiveAndGarbageAreAnsweredAsRcssserverAnswers) {
   server.receive(ClientKind::kPlayer, 6, with_nul("(dispinit version 3)"), 0);
   server.receive(ClientKind::kPlayer, 6, with_nul("(dispfoo)"), 0);
   const auto rec = recording("v3.txt");
-  const auto recorded_error = std::find_if(rec.begin(), rec.end(), [](const std::string& s) { return s.rfind("(msg", 0) == 0; });
+  const auto recorded_error =
+      std::find_if(rec.begin(), rec.end(), [](const std::string& s) { return s.rfind("(msg", 0) == 0; });
   ASSERT_NE(recorded_error, rec.end());
   // (msg TIME 1 "(error illegal_command_form)"): the recording's time was 5, ours is 0.
   EXPECT_EQ(out.sent[6].back(), mon::msg_text(0, 1, "(error illegal_command_form)"));
-  EXPECT_EQ(recorded_error->substr(recorded_error->find(" 1 ")), out.sent[6].back().substr(out.sent[6].back().find(" 1 ")));
+  EXPECT_EQ(recorded_error->substr(recorded_error->find(" 1 ")),
+            out.sent[6].back().substr(out.sent[6].back().find(" 1 ")));
   server.receive(ClientKind::kPlayer, 6, with_nul("(compression 1)"), 0);
   EXPECT_EQ(out.sent[6].back(), mon::msg_text(0, 1, "(warning compression_unsupported)"));
 }
@@ -195,7 +197,8 @@ TEST(MonitorCommands, ParseAsRcssserverReadsThem) {
   EXPECT_TRUE(std::holds_alternative<mon::Foul>(mon::parse_command("(dispfoul 0 0 0)")));
   EXPECT_TRUE(std::get<mon::Card>(mon::parse_command("(dispcard 1 2 red)")).red);
   EXPECT_EQ(std::get<mon::Compression>(mon::parse_command("(compression 9)")).level, 9);
-  for (const char* bad : {"(dispplayer 1 2)", "(dispcard 1 2 green)", "(compression)", "garbage", "", "(dispstart x)"}) {
+  for (const char* bad :
+       {"(dispplayer 1 2)", "(dispcard 1 2 green)", "(compression)", "garbage", "", "(dispstart x)"}) {
     EXPECT_TRUE(std::holds_alternative<mon::Invalid>(mon::parse_command(bad))) << bad;
   }
 }

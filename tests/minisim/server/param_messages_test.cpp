@@ -28,12 +28,23 @@ std::string line_starting(const std::string& file, const std::string& prefix) {
 /// The transcripts' settings: keepaway, synchronous, ports 6400-6402, logs as the recording ran.
 rp::ServerParams transcript_params() {
   rp::ServerParams p;
-  const std::vector<std::pair<const char*, const char*>> settings = {
-      {"coach_port", "6401"}, {"olcoach_port", "6402"}, {"port", "6400"}, {"coach_w_referee", "1"},
-      {"drop_ball_time", "0"}, {"forbid_kick_off_offside", "0"}, {"half_time", "-1"}, {"keepaway", "1"},
-      {"keepaway_log_dir", "./logs"}, {"keepaway_log_fixed", "1"}, {"keepaway_log_fixed_name", "kwy"},
-      {"keepaway_logging", "1"}, {"keepaway_start", "-1"}, {"synch_mode", "1"}, {"text_logging", "0"},
-      {"use_offside", "0"}, {"game_logging", "0"}};
+  const std::vector<std::pair<const char*, const char*>> settings = {{"coach_port", "6401"},
+                                                                     {"olcoach_port", "6402"},
+                                                                     {"port", "6400"},
+                                                                     {"coach_w_referee", "1"},
+                                                                     {"drop_ball_time", "0"},
+                                                                     {"forbid_kick_off_offside", "0"},
+                                                                     {"half_time", "-1"},
+                                                                     {"keepaway", "1"},
+                                                                     {"keepaway_log_dir", "./logs"},
+                                                                     {"keepaway_log_fixed", "1"},
+                                                                     {"keepaway_log_fixed_name", "kwy"},
+                                                                     {"keepaway_logging", "1"},
+                                                                     {"keepaway_start", "-1"},
+                                                                     {"synch_mode", "1"},
+                                                                     {"text_logging", "0"},
+                                                                     {"use_offside", "0"},
+                                                                     {"game_logging", "0"}};
   for (auto [k, v] : settings) EXPECT_FALSE(rp::set_param(p, k, v).has_value()) << k;
   return p;
 }
@@ -69,7 +80,8 @@ TEST(ParamMessages, V19AddsItsKeys) {
   auto keys = [](const std::string& s) {
     std::vector<std::string> out;
     const std::regex key(R"(\(([a-z_0-9]+) )");
-    for (auto it = std::sregex_iterator(s.begin(), s.end(), key); it != std::sregex_iterator(); ++it) out.push_back((*it)[1]);
+    for (auto it = std::sregex_iterator(s.begin(), s.end(), key); it != std::sregex_iterator(); ++it)
+      out.push_back((*it)[1]);
     return out;
   };
   EXPECT_EQ(keys(text), keys(expected));

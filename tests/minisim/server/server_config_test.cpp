@@ -12,12 +12,28 @@ using minisim::server::parse_command_line;
 using minisim::server::UsageError;
 
 TEST(ServerConfig, TheKeepawayCommandLine) {
-  const auto c = parse_command_line(
-      {"server::synch_mode=true", "server::keepaway=true", "server::keepaway_start=-1", "server::keepaway_log_dir=/tmp/k",
-       "server::keepaway_log_fixed=true", "server::keepaway_log_fixed_name=kwy", "server::half_time=-1",
-       "server::use_offside=false", "server::forbid_kick_off_offside=false", "server::stamina_inc_max=3500",
-       "server::synch_offset=80", "server::visible_angle=360", "server::port=6400", "server::coach_port=6401",
-       "server::olcoach_port=6402", "--max-episodes", "7", "--seed=42", "--bind", "0.0.0.0", "--log-level", "warn"});
+  const auto c = parse_command_line({"server::synch_mode=true",
+                                     "server::keepaway=true",
+                                     "server::keepaway_start=-1",
+                                     "server::keepaway_log_dir=/tmp/k",
+                                     "server::keepaway_log_fixed=true",
+                                     "server::keepaway_log_fixed_name=kwy",
+                                     "server::half_time=-1",
+                                     "server::use_offside=false",
+                                     "server::forbid_kick_off_offside=false",
+                                     "server::stamina_inc_max=3500",
+                                     "server::synch_offset=80",
+                                     "server::visible_angle=360",
+                                     "server::port=6400",
+                                     "server::coach_port=6401",
+                                     "server::olcoach_port=6402",
+                                     "--max-episodes",
+                                     "7",
+                                     "--seed=42",
+                                     "--bind",
+                                     "0.0.0.0",
+                                     "--log-level",
+                                     "warn"});
   EXPECT_TRUE(c.server.synch_mode);
   EXPECT_TRUE(c.server.keepaway);
   EXPECT_EQ(c.server.keepaway_log_dir, "/tmp/k");

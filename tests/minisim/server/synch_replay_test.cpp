@@ -67,8 +67,10 @@ std::vector<std::string> cycle_patterns(const std::vector<std::string>& received
       lead.insert(lead.begin(), 'R');
       pending.pop_back();
     }
-    if (started) cycles.back() += pending;
-    else if (before) *before = pending;
+    if (started)
+      cycles.back() += pending;
+    else if (before)
+      *before = pending;
     started = true;
     cycles.push_back(lead + "B");
     pending.clear();
@@ -188,7 +190,8 @@ SimRun run_minisim(int synch_offset, int keepers_after, int takers_after, int cy
     if (think == keepers_after) join("keepers", 1, 3);
     if (think == takers_after) join("takers", 4, 2);
     if (think == ball_out_at) server.receive(ClientKind::kTrainer, 99, "(move (ball) 15 0)" + nul, now);
-    for (ClientId id : joined) server.receive(ClientKind::kPlayer, id, "(say \"p" + std::to_string(id) + "\")(done)" + nul, now);
+    for (ClientId id : joined)
+      server.receive(ClientKind::kPlayer, id, "(say \"p" + std::to_string(id) + "\")(done)" + nul, now);
     server.receive(ClientKind::kTrainer, 99, "(done)" + nul, now);
     server.poll(now);
     now += 100;
@@ -197,7 +200,8 @@ SimRun run_minisim(int synch_offset, int keepers_after, int takers_after, int cy
 }
 
 int count_starting_with_r(const std::vector<std::string>& cycles) {
-  return static_cast<int>(std::count_if(cycles.begin(), cycles.end(), [](const std::string& c) { return c[0] == 'R'; }));
+  return static_cast<int>(
+      std::count_if(cycles.begin(), cycles.end(), [](const std::string& c) { return c[0] == 'R'; }));
 }
 
 struct Case {

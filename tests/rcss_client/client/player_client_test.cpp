@@ -39,7 +39,9 @@ TEST(PlayerClient, HandshakeAndSynchronousCycle) {
   EXPECT_EQ(drain(*server_end), std::vector<std::string>{"(init Keepers (version 15))"});
   server_end->send("(init l 2 before_kick_off)");
   server_end->send("(server_param (synch_mode 1)(ball_decay 0.94))");
-  server_end->send("(sense_body 0 (view_mode high normal) (stamina 8000 1 130600) (speed 0 0) (head_angle 0) (kick 0) (dash 0) (turn 0) (say 0) (turn_neck 0) (catch 0) (move 0) (change_view 0))");
+  server_end->send(
+      "(sense_body 0 (view_mode high normal) (stamina 8000 1 130600) (speed 0 0) (head_angle 0) (kick 0) (dash 0) "
+      "(turn 0) (say 0) (turn_neck 0) (catch 0) (move 0) (change_view 0))");
   server_end->send("(think)");
   EXPECT_EQ(client.poll(), 4);
   EXPECT_TRUE(client.connected());
@@ -60,9 +62,13 @@ TEST(PlayerClient, RealTimeDecidesOncePerSenseBody) {
   client.start();
   drain(*server_end);
   client.handle("(init r 1 before_kick_off)");
-  client.handle("(sense_body 3 (view_mode high normal) (stamina 8000 1 130600) (speed 0 0) (head_angle 0) (kick 0) (dash 0) (turn 0) (say 0) (turn_neck 0) (catch 0) (move 0) (change_view 0))");
+  client.handle(
+      "(sense_body 3 (view_mode high normal) (stamina 8000 1 130600) (speed 0 0) (head_angle 0) (kick 0) (dash 0) "
+      "(turn 0) (say 0) (turn_neck 0) (catch 0) (move 0) (change_view 0))");
   client.handle("(see 3 ((f c) 10 0) ((l r) 40 90))");
-  client.handle("(sense_body 4 (view_mode high normal) (stamina 8000 1 130600) (speed 0 0) (head_angle 0) (kick 0) (dash 1) (turn 0) (say 0) (turn_neck 0) (catch 0) (move 0) (change_view 0))");
+  client.handle(
+      "(sense_body 4 (view_mode high normal) (stamina 8000 1 130600) (speed 0 0) (head_angle 0) (kick 0) (dash 1) "
+      "(turn 0) (say 0) (turn_neck 0) (catch 0) (move 0) (change_view 0))");
   EXPECT_EQ(decisions, 2);
   EXPECT_FALSE(client.synchronous());
   EXPECT_EQ(drain(*server_end), (std::vector<std::string>{"(dash 50)", "(dash 50)"}));
@@ -72,8 +78,8 @@ TEST(PlayerClient, BadDatagramsAreCountedNotFatal) {
   auto [client_end, server_end] = make_loopback_pair();
   PlayerClient client(*client_end, {}, nullptr);
   client.handle("(init l 1 before_kick_off)");
-  client.handle("(see 3 ((f c) 10");           // unbalanced
-  client.handle(std::string(70000, 'x'));      // garbage, too long
+  client.handle("(see 3 ((f c) 10");       // unbalanced
+  client.handle(std::string(70000, 'x'));  // garbage, too long
   client.handle("(sense_body nan)");
   client.handle("(error unknown_command)");
   client.handle("(warning message_not_null_terminated)");

@@ -168,8 +168,8 @@ TEST(Decoder, SeeWithClosePlayersAndAllRoundVision) {
 TEST(Decoder, SeeBehindFormsAndLowQuality) {
   MessageDecoder d;
   Message m;
-  const auto& see =
-      decode_as<See>(d, "(see 9 ((F) 2.5 170) ((G) 1.2 -175) ((B) 0.5 179) ((f c) 10) ((l r) -30) ((p \"K\" 1) 3 4 12))", m);
+  const auto& see = decode_as<See>(
+      d, "(see 9 ((F) 2.5 170) ((G) 1.2 -175) ((B) 0.5 179) ((f c) 10) ((l r) -30) ((p \"K\" 1) 3 4 12))", m);
   ASSERT_EQ(see.landmarks.size(), 3u);
   EXPECT_FALSE(see.landmarks[0].id.has_value());
   EXPECT_FALSE(see.landmarks[0].is_goal);

@@ -65,8 +65,8 @@ TEST(FormatG6, QuantisedValuesAndTheirProducts) {
   int bad = 0;
   for (int i = 0; i < 300000; ++i) {
     const double x = u(rng);
-    const double q1 = std::rint(x * 10.0) / 10.0;             // a distance rounded to 0.1
-    const double q2 = std::rint(x / 0.02) * 0.02;             // a radial change step
+    const double q1 = std::rint(x * 10.0) / 10.0;                                        // a distance rounded to 0.1
+    const double q2 = std::rint(x / 0.02) * 0.02;                                        // a radial change step
     const double q3 = std::exp(std::rint(std::log(std::fabs(x) + 1e-3) / 0.01) * 0.01);  // log-quantised
     bad += mismatches(q1) + mismatches(q2) + mismatches(q1 * q2) + mismatches(q3) + mismatches(q3 * 0.04);
     bad += mismatches(std::rint(x)) + mismatches(x * 40.0) + mismatches(x / 7.0);
@@ -78,8 +78,8 @@ TEST(FormatG6, RoundingAndDecadeBoundaries) {
   int bad = 0;
   for (int e = -6; e <= 8; ++e) {
     const double p = std::pow(10.0, e);
-    for (double f : {1.0, 9.999995, 9.9999949999, 9.99999500001, 1.000005, 1.0000049999, 1.00000500001, 5.5,
-                     2.5, 1.234565, 1.234575, 9.999994999999}) {
+    for (double f : {1.0, 9.999995, 9.9999949999, 9.99999500001, 1.000005, 1.0000049999, 1.00000500001, 5.5, 2.5,
+                     1.234565, 1.234575, 9.999994999999}) {
       double v = f * p;
       for (int k = 0; k < 40; ++k) {
         bad += mismatches(v) + mismatches(-v);

@@ -102,7 +102,8 @@ TEST(GameLogReader, ToleratesBlankLinesCrLfOtherLinesAndRepeatedTimes) {
       "ULG5\r\n\r\n"
       "(show 3 ((b) 1 2 0 0) ((l 1) 0 0x9 1 2 0.5 0 90 0 (v l 180) (s 7000 0.9 1) (f r 2) (c 1 2)))\r\n"
       "(draw 3 (circle 0 0 1))\n"
-      "(show 3 (pm 2) (tm keepers takers 0 0) ((b) 5 6 0 0) ((r 2) 1 0x3 -1 -2 0 0 0 0 4.5 6.5 (v h 90) (s 1 1 1 2)))\n";
+      "(show 3 (pm 2) (tm keepers takers 0 0) ((b) 5 6 0 0) ((r 2) 1 0x3 -1 -2 0 0 0 0 4.5 6.5 (v h 90) (s 1 1 1 "
+      "2)))\n";
   GameLogReader reader;
   GameLog log;
   const auto err = reader.read(text, log);
@@ -146,21 +147,19 @@ TEST_P(GameLogMalformed, IsAnErrorWithLineAndSnippet) {
   EXPECT_NE(err->to_string().find(err->detail), std::string::npos);
 }
 
-const std::string kOk = "(show 1 ((b) 0 0 0 0) ((l 1) 0 0x1 1 2 0 0 0 0 (v h 90) (s 8000 1 1 130600) (c 0 0 0 0 0 0 0 0 0 0 0)))\n";
+const std::string kOk =
+    "(show 1 ((b) 0 0 0 0) ((l 1) 0 0x1 1 2 0 0 0 0 (v h 90) (s 8000 1 1 130600) (c 0 0 0 0 0 0 0 0 0 0 0)))\n";
 
 INSTANTIATE_TEST_SUITE_P(
     Table, GameLogMalformed,
     ::testing::Values(
-        Malformed{"empty", "", 0, ""},
-        Malformed{"only_blank", "\n\n", 0, ""},
+        Malformed{"empty", "", 0, ""}, Malformed{"only_blank", "\n\n", 0, ""},
         Malformed{"old_version", "ULG3\n" + kOk, 1, "ULG3"},
-        Malformed{"binary_header", std::string("ULG\x01\n", 5), 1, "\\x01"},
-        Malformed{"no_header", kOk, 1, "(show 1"},
+        Malformed{"binary_header", std::string("ULG\x01\n", 5), 1, "\\x01"}, Malformed{"no_header", kOk, 1, "(show 1"},
         Malformed{"unbalanced", "ULG5\n" + kOk + "(show 2 ((b) 0 0 0 0)\n", 3, "(show 2"},
         Malformed{"unexpected_close", "ULG5\n(show 2 ((b) 0 0 0 0)))\n", 2, ""},
         Malformed{"two_expressions", "ULG5\n(show 2 ((b) 0 0 0 0)) (x)\n", 2, ""},
-        Malformed{"bare_atom", "ULG5\nhello\n", 2, "hello"},
-        Malformed{"headless_list", "ULG5\n((b) 1 2)\n", 2, "((b)"},
+        Malformed{"bare_atom", "ULG5\nhello\n", 2, "hello"}, Malformed{"headless_list", "ULG5\n((b) 1 2)\n", 2, "((b)"},
         Malformed{"too_long", "ULG5\n(show 1 " + std::string(40000, ' ') + ")\n", 2, ""},
         Malformed{"too_deep", "ULG5\n" + std::string(100, '(') + std::string(100, ')') + "\n", 2, ""},
         Malformed{"bad_time", "ULG5\n(show x ((b) 0 0 0 0))\n", 2, "x ((b)"},
@@ -179,7 +178,8 @@ INSTANTIATE_TEST_SUITE_P(
         Malformed{"one_arm", "ULG5\n(show 1 ((b) 0 0 0 0) ((l 1) 0 0x1 1 2 0 0 0 0 5 (v h 90)))\n", 2, ""},
         Malformed{"view_quality", "ULG5\n(show 1 ((b) 0 0 0 0) ((l 1) 0 0x1 1 2 0 0 0 0 (v x 90)))\n", 2, "(v x 90)"},
         Malformed{"short_stamina", "ULG5\n(show 1 ((b) 0 0 0 0) ((l 1) 0 0x1 1 2 0 0 0 0 (s 8000)))\n", 2, "(s 8000)"},
-        Malformed{"long_stamina", "ULG5\n(show 1 ((b) 0 0 0 0) ((l 1) 0 0x1 1 2 0 0 0 0 (s 1 2 3 4 5)))\n", 2, "(s 1 2"},
+        Malformed{"long_stamina", "ULG5\n(show 1 ((b) 0 0 0 0) ((l 1) 0 0x1 1 2 0 0 0 0 (s 1 2 3 4 5)))\n", 2,
+                  "(s 1 2"},
         Malformed{"focus", "ULG5\n(show 1 ((b) 0 0 0 0) ((l 1) 0 0x1 1 2 0 0 0 0 (f l)))\n", 2, "(f l)"},
         Malformed{"counts", "ULG5\n(show 1 ((b) 0 0 0 0) ((l 1) 0 0x1 1 2 0 0 0 0 (c 1 a)))\n", 2, "a)"},
         Malformed{"atom_after_blocks", "ULG5\n(show 1 ((b) 0 0 0 0) ((l 1) 0 0x1 1 2 0 0 0 0 (v h 90) 3))\n", 2, "3)"},

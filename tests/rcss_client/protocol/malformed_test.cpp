@@ -1,4 +1,5 @@
-// A table of malformed, truncated and hostile messages: each gives the expected typed error, with context, and no crash.
+// A table of malformed, truncated and hostile messages: each gives the expected typed error, with context, and no
+// crash.
 #include <gtest/gtest.h>
 
 #include <string>

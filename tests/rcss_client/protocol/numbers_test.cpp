@@ -50,7 +50,8 @@ TEST(Numbers, Forms) {
   EXPECT_EQ(parse_atom("1e-05").value(), 1e-05);
   EXPECT_EQ(parse_atom("0.000501234").value(), 0.000501234);
   EXPECT_TRUE(std::signbit(parse_atom("-0").value()));
-  for (const char* bad : {"-", ".", "+", "1.2.3", "--1", "1-", "nan", "inf", "-inf", "1e999", "0x10", "1,5", "+-1", "a"})
+  for (const char* bad :
+       {"-", ".", "+", "1.2.3", "--1", "1-", "nan", "inf", "-inf", "1e999", "0x10", "1,5", "+-1", "a"})
     EXPECT_FALSE(parse_atom(bad).has_value()) << bad;
 }
 

@@ -35,7 +35,11 @@ TEST(SParser, SeveralTopLevelExpressionsAndNulTerminator) {
 }
 
 TEST(SParser, RefusesMalformedInputWithKindAndOffset) {
-  struct Case { std::string text; ErrorKind kind; std::size_t offset; };
+  struct Case {
+    std::string text;
+    ErrorKind kind;
+    std::size_t offset;
+  };
   const Case cases[] = {
       {"", ErrorKind::kEmpty, 0},
       {"   ", ErrorKind::kEmpty, 0},

@@ -126,7 +126,7 @@ WorldModel holding(double body_deg, std::optional<double> taker_body_deg) {
 Vec2 ball_after(const WorldModel& wm, const BodyCommand& c) {
   EXPECT_EQ(c.kind, BodyCommand::Kind::kKick);
   const Vec2 a = physics::kick_accel(wm.server_params(), wm.self_type(), wm.self().pos, wm.self().body_deg,
-                                                   wm.ball().pos, c.power, c.dir_deg);
+                                     wm.ball().pos, c.power, c.dir_deg);
   return wm.ball().pos + a;
 }
 
@@ -228,7 +228,7 @@ TEST(ClientInterceptClose, OneDashPutsANearBallInReachAndAFarOneIsLeftToTheInter
   const double d = self_after_dash(wm, c.power).dist(b.pos);
   EXPECT_LT(d, 0.95 * wm.kickable_distance());
   EXPECT_GT(d, wm.self_type().player_size + wm.server_params().ball_size);  // stops in front, not on the ball
-  b.pos = {4.0, 0.0};  // two dashes away: not a close interception
+  b.pos = {4.0, 0.0};                                                       // two dashes away: not a close interception
   wm.set_ball(b);
   EXPECT_EQ(skills::intercept_close(wm).kind, BodyCommand::Kind::kNone);
 }
@@ -308,7 +308,8 @@ TEST(ClientCommand, TextAsRcssserverParsesIt) {
   EXPECT_EQ(commands_text({cmd::Kick{80, -30.25}}), "(kick 80 -30.25)");
   EXPECT_EQ(commands_text({cmd::Move{{-10, 5}}}), "(move -10 5)");
   EXPECT_EQ(commands_text({cmd::Say{"ab"}, cmd::Done{}}), "(say \"ab\")(done)");
-  EXPECT_EQ(commands_text({cmd::ChangeView{protocol::ViewWidthCmd::kWide, protocol::ViewQualityCmd::kHigh}, cmd::PointTo{true}}),
+  EXPECT_EQ(commands_text(
+                {cmd::ChangeView{protocol::ViewWidthCmd::kWide, protocol::ViewQualityCmd::kHigh}, cmd::PointTo{true}}),
             "(change_view wide high)(pointto off)");
   EXPECT_EQ(commands_text({cmd::AttentionTo{false, true, 3}, cmd::Bye{}}), "(attentionto our 3)(bye)");
   EXPECT_TRUE(is_body_command(cmd::Kick{}));

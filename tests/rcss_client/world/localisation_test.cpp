@@ -64,7 +64,8 @@ TEST(ClientLocalisation, RealSeeMatchesTheTrainer) {
       "(see 10 ((f c) 7 -9 -0.42 -0.4) ((f c t) 38.9 35) ((f l t) 69.4 -13) ((g l) 58 -42) ((f g l t) 59.1 -36) "
       "((f p l c) 41.7 -41) ((f p l t) 48.4 -16) ((f t 0) 43.8 36) ((f t l 10) 46.1 24) ((f t l 20) 50.4 13) "
       "((f t l 30) 56.3 4) ((f t l 40) 62.8 -3) ((f t l 50) 70.1 -9) ((f l 0) 63.4 -43) ((f l t 10) 64.7 -34) "
-      "((f l t 20) 67.4 -26) ((f l t 30) 71.5 -18) ((b) 14.9 -5 -0.298 -0.1) ((p \"Keepers\" 2) 14.9 -6 -0.298 -0.1 -8 -8) "
+      "((f l t 20) 67.4 -26) ((f l t 30) 71.5 -18) ((b) 14.9 -5 -0.298 -0.1) ((p \"Keepers\" 2) 14.9 -6 -0.298 -0.1 -8 "
+      "-8) "
       "((l t) 52.5 -47))";
   ASSERT_FALSE(dec.decode(line, msg));
   const auto loc = localise(std::get<See>(msg), std::nullopt);

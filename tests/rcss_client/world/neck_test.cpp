@@ -87,7 +87,7 @@ TEST_P(ClientWorldNeck, TurnNeckKeepsBodyAndKicksAlongTheBody) {
   EXPECT_DOUBLE_EQ(wm.self().neck_deg, neck);
   const double head = normalize_deg(body + neck);
   See see = see_from(me, head);
-  ASSERT_EQ(see.lines.size(), 1u);  // the line the head looks at gives the head direction
+  ASSERT_EQ(see.lines.size(), 1u);                    // the line the head looks at gives the head direction
   const Vec2 ball = me + Vec2::polar_deg(0.7, body);  // resting just in front of the body
   see.ball = seen_ball(me, head, ball);
   wm.on_see(see);

@@ -57,18 +57,23 @@ void apply_sent(WorldModel& wm, std::string_view commands) {
     for (c = c ? doc.next(*c) : nullptr; c; c = doc.next(*c))
       if (auto v = protocol::to_double(*c)) args.push_back(*v);
     const auto arg = [&](std::size_t i) { return i < args.size() ? args[i] : 0.0; };
-    if (head == "dash") wm.on_dash(arg(0), arg(1));
-    else if (head == "turn") wm.on_turn(arg(0));
-    else if (head == "turn_neck") wm.on_turn_neck(arg(0));
-    else if (head == "kick") wm.on_kick(arg(0), arg(1));
-    else if (head == "move") wm.on_move({arg(0), arg(1)});
+    if (head == "dash")
+      wm.on_dash(arg(0), arg(1));
+    else if (head == "turn")
+      wm.on_turn(arg(0));
+    else if (head == "turn_neck")
+      wm.on_turn_neck(arg(0));
+    else if (head == "kick")
+      wm.on_kick(arg(0), arg(1));
+    else if (head == "move")
+      wm.on_move({arg(0), arg(1)});
   }
 }
 
 namespace {
 
 const protocol::SeeGlobal::Player* find_truth(const protocol::SeeGlobal& g, Side side, int unum,
-                                             const std::string& left_team_lower) {
+                                              const std::string& left_team_lower) {
   for (const auto& p : g.players) {
     std::string t = p.team;
     std::transform(t.begin(), t.end(), t.begin(), [](unsigned char ch) { return std::tolower(ch); });
@@ -118,8 +123,10 @@ ReplayErrors replay_split(const std::string& received, const std::string& sent, 
     const auto tab = line.find('\t');
     if (tab == std::string::npos || line.compare(0, tab, "-") == 0) continue;
     const std::string cmd = line.substr(tab + 1);
-    if (cmd == "(done)") groups.emplace_back();
-    else groups.back() += cmd;
+    if (cmd == "(done)")
+      groups.emplace_back();
+    else
+      groups.back() += cmd;
   }
   WorldModel wm(team);
   protocol::MessageDecoder decoder;
@@ -128,7 +135,10 @@ ReplayErrors replay_split(const std::string& received, const std::string& sent, 
   std::size_t think = 0;
   std::string left_team;
   for (const auto& line : read_lines(received)) {
-    if (decoder.decode(line, msg)) { ++err.decode_errors; continue; }
+    if (decoder.decode(line, msg)) {
+      ++err.decode_errors;
+      continue;
+    }
     if (const auto* init = std::get_if<protocol::InitReply>(&msg))
       left_team = init->side == Side::kLeft ? team : std::string(team == "Keepers" ? "Takers" : "Keepers");
     if (std::holds_alternative<protocol::Think>(msg)) {
@@ -164,7 +174,10 @@ ReplayErrors replay_proxy(const std::string& proxy, const std::map<int, protocol
       continue;
     }
     if (!wm) continue;
-    if (decoder.decode(body, msg)) { ++err.decode_errors; continue; }
+    if (decoder.decode(body, msg)) {
+      ++err.decode_errors;
+      continue;
+    }
     if (const auto* init = std::get_if<protocol::InitReply>(&msg))
       left_team = init->side == Side::kLeft ? team : std::string(team == "keepers" ? "takers" : "keepers");
     if (std::holds_alternative<protocol::Think>(msg)) {

@@ -14,7 +14,8 @@ namespace rcss::client::test {
 /// Errors collected over a replay (m and m/cycle), one entry per compared cycle (per player for others).
 struct ReplayErrors {
   std::vector<double> self_pos, self_vel, self_body_deg, ball_pos, ball_vel, others_pos, others_vel;
-  std::vector<double> others_recent_pos;  ///< players with confidence >= 0.85 (seen in the last 3 cycles, no reset since)
+  std::vector<double>
+      others_recent_pos;  ///< players with confidence >= 0.85 (seen in the last 3 cycles, no reset since)
   int thinks = 0;
   int compared = 0;
   int decode_errors = 0;

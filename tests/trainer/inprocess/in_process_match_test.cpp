@@ -1,10 +1,10 @@
 // Tests of InProcessMatch: episodes end and are logged as .kwy lines; a seed repeats exactly; seeds differ.
 #include <gtest/gtest.h>
 
+#include <unistd.h>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
-#include <unistd.h>
 
 #include "trainer/classic_setup.hpp"
 #include "trainer/inprocess/in_process_match.hpp"

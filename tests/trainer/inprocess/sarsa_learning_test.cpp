@@ -83,7 +83,8 @@ TEST(SarsaLearning, BadOptionsAndFilesAreRefusedBeforePlay) {
   l.server_args.clear();
   std::ofstream(l.weights) << "{\"format\": \"keepaway-sarsa-weights\"";
   EXPECT_THROW(validate(l), keepaway::PolicyFileError);
-  keepaway::save_sarsa_table(temp_file("4v3.json"), keepaway::classic_sarsa_file(4, 3), keepaway::SarsaTable{1, 0, 0, {}, {}});
+  keepaway::save_sarsa_table(temp_file("4v3.json"), keepaway::classic_sarsa_file(4, 3),
+                             keepaway::SarsaTable{1, 0, 0, {}, {}});
   l.weights = temp_file("4v3.json").string();
   EXPECT_THROW(validate(l), keepaway::PolicyFileError);  // 4v3 weights for a 3v2 match
   remove_file(temp_file("bad.json"));
