@@ -12,9 +12,11 @@
 #include <spdlog/spdlog.h>
 #include <CLI/CLI.hpp>
 
+#include <algorithm>
+
 #include "keepaway_agent/join_gaps.hpp"
 #include "keepaway_agent/policy_file.hpp"
-#include "trainer/inprocess/in_process_evaluator.hpp"
+#include "trainer/inprocess/evaluator_registry.hpp"
 #include "trainer/policy_export.hpp"
 #include "trainer/run_files.hpp"
 #include "trainer/training_run.hpp"
@@ -222,7 +224,8 @@ int main(int argc, char** argv) {
     if (jobs < 1 || jobs > 256)
       throw CLI::ValidationError("--jobs " + std::to_string(jobs) + " is out of range (1..256)");
     if (stop_after < -1) throw CLI::ValidationError("--stop-after-generation must be >= 0");
-    if (ev.kind != "inprocess" && ev.kind != "process" && ev.kind != "fake") {
+    const auto& kinds = trainer::inprocess::evaluator_kinds();
+    if (std::find(kinds.begin(), kinds.end(), ev.kind) == kinds.end()) {
       throw CLI::ValidationError("--evaluator " + ev.kind + " is not known (allowed: inprocess, process, fake)");
     }
     std::string command;
@@ -281,20 +284,7 @@ int main(int argc, char** argv) {
       spec.command = command;
     }
     spec.evaluator.process.jobs = jobs;
-    {
-      const bool paired = spec.ga.common_seeds;
-      spec.evaluator_factory = [paired](const trainer::EvaluatorSettings& s, const trainer::GenomeLayout& layout,
-                                        std::shared_ptr<spdlog::logger> logger) -> std::unique_ptr<trainer::Evaluator> {
-        if (s.kind != "inprocess") return trainer::make_evaluator(s, layout, std::move(logger));
-        trainer::inprocess::InProcessEvaluatorOptions o;
-        o.layout = layout;
-        o.jobs = s.process.jobs;
-        o.server_args = s.process.server_args;
-        o.paired_episodes = paired;
-        o.join_cycles = s.join_cycles;
-        return std::make_unique<trainer::inprocess::InProcessEvaluator>(o, std::move(logger));
-      };
-    }
+    spec.evaluator_factory = trainer::inprocess::evaluator_factory(spec.ga.common_seeds);
     spec.plot_script = plot_script;
     spec.stop_after_generation = stop_after;
 

@@ -24,7 +24,8 @@ struct RunSpec {
   std::string command;                ///< the command line, for provenance
   std::filesystem::path plot_script;  ///< scripts/plot_learning_curve (empty: no plot)
   int stop_after_generation = -1;     ///< exit after checkpointing this generation (-1: run to the end)
-  /// Builds the evaluator instead of make_evaluator when set (the trainer executable sets it for "inprocess").
+  /// Builds the evaluator instead of make_evaluator when set (the trainer sets trainer::inprocess::evaluator_factory,
+  /// which builds every kind).
   std::function<std::unique_ptr<Evaluator>(const EvaluatorSettings&, const GenomeLayout&,
                                            std::shared_ptr<spdlog::logger>)>
       evaluator_factory;

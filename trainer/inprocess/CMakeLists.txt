@@ -5,6 +5,7 @@ add_library(keepaway_inprocess
   match_setup.cpp
   in_process_match.cpp
   in_process_evaluator.cpp
+  evaluator_registry.cpp
   keepaway_env.cpp
   policy_evaluation.cpp
   sarsa_learning.cpp
