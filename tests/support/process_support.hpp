@@ -249,6 +249,32 @@ inline std::string head_of(const std::string& msg) {
   return msg.substr(1, end == std::string::npos ? std::string::npos : end - 1);
 }
 
+/// The classic keepaway set-up as server tokens, as scripts/lib_match.sh's ka_classic_server_args gives them:
+/// synchronous keepaway, the episode log as `log_dir`/kwy.kwy, no game or text log, the three ports from `port`, and
+/// keepaway_start (seconds after the first step, -1: a trainer's start).
+inline std::vector<std::string> classic_server_args(const std::filesystem::path& log_dir, int port,
+                                                    int keepaway_start) {
+  return {"server::synch_mode=true",
+          "server::keepaway=true",
+          "server::keepaway_start=" + std::to_string(keepaway_start),
+          "server::keepaway_logging=true",
+          "server::keepaway_log_dir=" + log_dir.string(),
+          "server::keepaway_log_fixed=true",
+          "server::keepaway_log_fixed_name=kwy",
+          "server::half_time=-1",
+          "server::use_offside=false",
+          "server::forbid_kick_off_offside=false",
+          "server::drop_ball_time=0",
+          "server::stamina_inc_max=3500",
+          "server::synch_offset=80",
+          "server::visible_angle=360",
+          "server::game_logging=false",
+          "server::text_logging=false",
+          "server::port=" + std::to_string(port),
+          "server::coach_port=" + std::to_string(port + 1),
+          "server::olcoach_port=" + std::to_string(port + 2)};
+}
+
 /// What a program run to its end printed (stdout and stderr) and its exit status.
 struct ProgramRun {
   int status = -1;

@@ -81,32 +81,10 @@ std::vector<std::string> play(const fs::path& dir, std::uint64_t seed, int episo
   fs::create_directories(dir);
   const int port = ka::test::free_port_triple();
   const std::string p = std::to_string(port);
-  auto server =
-      std::make_unique<ChildProcess>(std::vector<std::string>{bin + "/minisim",
-                                                              "server::synch_mode=true",
-                                                              "server::keepaway=true",
-                                                              "server::keepaway_start=2",
-                                                              "server::keepaway_logging=true",
-                                                              "server::keepaway_log_dir=" + dir.string(),
-                                                              "server::keepaway_log_fixed=true",
-                                                              "server::keepaway_log_fixed_name=kwy",
-                                                              "server::half_time=-1",
-                                                              "server::use_offside=false",
-                                                              "server::forbid_kick_off_offside=false",
-                                                              "server::drop_ball_time=0",
-                                                              "server::stamina_inc_max=3500",
-                                                              "server::synch_offset=80",
-                                                              "server::visible_angle=360",
-                                                              "server::game_logging=false",
-                                                              "server::text_logging=false",
-                                                              "server::port=" + p,
-                                                              "server::coach_port=" + std::to_string(port + 1),
-                                                              "server::olcoach_port=" + std::to_string(port + 2),
-                                                              "--max-episodes",
-                                                              std::to_string(episodes),
-                                                              "--seed",
-                                                              std::to_string(seed)},
-                                     dir / "minisim.log");
+  std::vector<std::string> server_args = ka::test::classic_server_args(dir, port, 2);
+  server_args.insert(server_args.begin(), bin + "/minisim");
+  server_args.insert(server_args.end(), {"--max-episodes", std::to_string(episodes), "--seed", std::to_string(seed)});
+  auto server = std::make_unique<ChildProcess>(server_args, dir / "minisim.log");
   EXPECT_TRUE(ka::test::wait_udp_ports_bound(port, 3, std::chrono::seconds(20)));
   std::vector<std::unique_ptr<TestMonitor>> monitors;
   for (std::size_t i = 0; i < versions.size(); ++i) {
