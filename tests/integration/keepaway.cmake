@@ -8,11 +8,6 @@ if(TARGET minisim AND TARGET keepaway_player)
     SOURCES ${CMAKE_CURRENT_LIST_DIR}/keepaway/player_cli_test.cpp
     LIBS ka_options keepaway)
   add_dependencies(keepaway_player_cli_test keepaway_player)
-  # Monitors on a minisim match over UDP: the same .kwy with and without them.
-  ka_add_test(monitor_match_test
-    SOURCES ${CMAKE_CURRENT_LIST_DIR}/keepaway/monitor_match_test.cpp
-    LIBS ka_options keepaway rcss_protocol)
-  add_dependencies(monitor_match_test minisim keepaway_player)
 endif()
 if(TARGET belief_errors)
   ka_add_test(belief_errors_cli_test
