@@ -65,12 +65,16 @@ fs::path play_minisim_match(const fs::path& dir, const std::vector<std::string>&
   const auto status = server->wait_for(std::chrono::seconds(90));
   EXPECT_TRUE(status.has_value()) << "minisim did not finish " << episodes << " episodes in 90 s; log:\n"
                                   << slurp(dir / "minisim.log");
-  if (status) EXPECT_EQ(*status, 0) << slurp(dir / "minisim.log");
+  if (status) {
+    EXPECT_EQ(*status, 0) << slurp(dir / "minisim.log");
+  }
   // Players notice the server is gone and exit cleanly by themselves.
   for (std::size_t i = 0; i < players.size(); ++i) {
     const auto st = players[i]->wait_for(std::chrono::seconds(10));
     EXPECT_TRUE(st.has_value()) << "a player did not exit after the server went away";
-    if (st) EXPECT_EQ(*st, 0) << slurp(dir / ("player" + std::to_string(i + 1) + ".log"));
+    if (st) {
+      EXPECT_EQ(*st, 0) << slurp(dir / ("player" + std::to_string(i + 1) + ".log"));
+    }
   }
   return dir / "kwy.kwy";
 }

@@ -143,8 +143,11 @@ TEST(KeepawayEnv, EveryKeeperLearnsAtOnceWithRewardsPerKeeper) {
   for (int u = 1; u <= 3; ++u) decided += last[static_cast<std::size_t>(u)] >= 0;
   EXPECT_EQ(static_cast<int>(r.rewards.size()), decided);  // every keeper that decided gets its last reward
   EXPECT_EQ(r.decider, 0);
-  EXPECT_THROW(KeepawayEnv(EnvOptions{.learners = {1, 1}}), std::invalid_argument);
-  EXPECT_THROW(KeepawayEnv(EnvOptions{.learners = {4}}), std::invalid_argument);
+  for (const std::vector<int>& bad : {std::vector<int>{1, 1}, std::vector<int>{4}}) {
+    EnvOptions b;
+    b.learners = bad;
+    EXPECT_THROW(KeepawayEnv{b}, std::invalid_argument);
+  }
 }
 
 TEST(KeepawayEnv, FrameAndTheTwoHalvesOfStep) {
