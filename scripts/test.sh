@@ -23,5 +23,7 @@ if ((sanitize)); then
   cmake -S . -B build-asan -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo -DKA_SANITIZE=ON -DKA_BUILD_BENCHMARKS=OFF \
     -DKA_WERROR=OFF >/dev/null
   cmake --build build-asan -j "$jobs"
-  (cd build-asan && ctest --output-on-failure -j "$jobs" --timeout 900)
+  # fontconfig (under Cairo's text) keeps its caches until exit by design: tests/lsan.supp names it.
+  (cd build-asan && LSAN_OPTIONS="suppressions=$PWD/../tests/lsan.supp${LSAN_OPTIONS:+:$LSAN_OPTIONS}" \
+    ctest --output-on-failure -j "$jobs" --timeout 900)
 fi
