@@ -34,6 +34,8 @@ find_package(spdlog REQUIRED)
 find_package(CLI11 REQUIRED)
 find_package(nlohmann_json 3.10 REQUIRED)
 find_package(Threads REQUIRED)
+set(MPI_CXX_SKIP_MPICXX ON)  # the C API only (MPI's C++ bindings are deprecated)
+find_package(MPI REQUIRED COMPONENTS CXX)  # Open MPI from Debian: the trainer's --evaluator mpi
 
 # Flags every target of ours gets.
 add_library(ka_options INTERFACE)

@@ -26,8 +26,11 @@ add_library(trainer_core
 target_link_libraries(trainer_core PUBLIC ka_options keepaway spdlog::spdlog nlohmann_json::nlohmann_json
                       Threads::Threads)
 
+add_subdirectory(inprocess)
+add_subdirectory(mpi)
+add_subdirectory(registry)
+
 add_executable(trainer main.cpp)
-target_link_libraries(trainer PRIVATE trainer_core CLI11::CLI11)
+target_link_libraries(trainer PRIVATE trainer_registry CLI11::CLI11)
 target_compile_definitions(trainer PRIVATE
   TRAINER_DEFAULT_PLOT_SCRIPT="${PROJECT_SOURCE_DIR}/scripts/plot_learning_curve")
-add_subdirectory(inprocess)

@@ -28,14 +28,15 @@ nlohmann::json to_json(const EvaluatorSettings& s) {
           {"join_cycles", keepaway::join_cycles_name(s.join_cycles)},
           {"final_episodes", s.final_episodes},
           {"final_matches", s.final_matches},
-          {"final_rcssserver_cmd", s.final_rcssserver_cmd}};
+          {"final_rcssserver_cmd", s.final_rcssserver_cmd},
+          {"mpi", {{"batch", s.mpi.batch}, {"timeout_s", s.mpi.timeout_s}, {"inner", s.mpi.inner}}}};
 }
 
 EvaluatorSettings evaluator_settings_from_json(const nlohmann::json& j) {
   try {
     EvaluatorSettings s;
     s.kind = j.at("kind").get<std::string>();
-    if (s.kind != "process" && s.kind != "fake" && s.kind != "inprocess")
+    if (s.kind != "process" && s.kind != "fake" && s.kind != "inprocess" && s.kind != "mpi")
       throw std::invalid_argument("unknown evaluator \"" + s.kind + "\"");
     ProcessEvaluatorOptions& p = s.process;
     p.server_cmd = j.at("server_cmd").get<std::vector<std::string>>();
@@ -63,6 +64,15 @@ EvaluatorSettings evaluator_settings_from_json(const nlohmann::json& j) {
     s.final_episodes = j.value("final_episodes", 0);
     s.final_matches = j.value("final_matches", 10);
     s.final_rcssserver_cmd = j.value("final_rcssserver_cmd", std::vector<std::string>{});
+    // Absent in checkpoints written before the MPI evaluator existed: its defaults.
+    if (j.contains("mpi")) {
+      const auto& m = j.at("mpi");
+      s.mpi.batch = m.value("batch", 1);
+      s.mpi.timeout_s = m.value("timeout_s", 600.0);
+      s.mpi.inner = m.value("inner", std::string("inprocess"));
+    }
+    if (s.mpi.batch < 1 || !(s.mpi.timeout_s > 0) || (s.mpi.inner != "inprocess" && s.mpi.inner != "fake"))
+      throw std::invalid_argument("mpi settings out of range");
     if (s.final_episodes < 0 || s.final_matches < 1)
       throw std::invalid_argument("final_episodes/final_matches out of range");
     return s;

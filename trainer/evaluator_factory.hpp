@@ -14,9 +14,19 @@
 
 namespace trainer {
 
+/// Options of the MPI evaluator (--evaluator mpi).
+struct MpiSettings {
+  int batch = 1;                    ///< requests (matches) per handed-out batch (--mpi-batch)
+  double timeout_s = 600;           ///< a worker silent this long with work in hand stops the run (--mpi-timeout)
+  std::string inner = "inprocess";  ///< what every rank plays: "inprocess", or "fake" (dispatch benchmarks, tests)
+};
+
 /// The evaluator of a run (--evaluator and its flags).
 struct EvaluatorSettings {
-  std::string kind = "process";     ///< "process" (matches as processes) or "fake" (function of the genes)
+  /// "process" (matches as processes), "fake" (function of the genes), "inprocess" or "mpi" (built above
+  /// trainer_core, by trainer/registry).
+  std::string kind = "process";
+  MpiSettings mpi;                  ///< used when kind == "mpi"
   ProcessEvaluatorOptions process;  ///< used when kind == "process" (write_policy is filled by make_evaluator)
   /// Cycles (thinks) between one player's join and the next's, so the players' vision timers start at different
   /// cycles as when processes join a running server: 0..1000, or keepaway::kSeededJoinGaps (each match draws its

@@ -16,8 +16,10 @@
 
 #include "keepaway_agent/join_gaps.hpp"
 #include "keepaway_agent/policy_file.hpp"
-#include "trainer/inprocess/evaluator_registry.hpp"
+#include "trainer/mpi/mpi_session.hpp"
+#include "trainer/mpi/mpi_worker.hpp"
 #include "trainer/policy_export.hpp"
+#include "trainer/registry/evaluator_registry.hpp"
 #include "trainer/run_files.hpp"
 #include "trainer/training_run.hpp"
 
@@ -44,9 +46,30 @@ std::string sibling_program(const std::string& name) {
   return fs::exists(p) ? p.string() : name;
 }
 
+int run_trainer(int argc, char** argv, trainer::mpi::MpiSession* mpi);
+
 }  // namespace
 
 int main(int argc, char** argv) {
+  // Under mpirun or srun every rank starts here; rank 0 is the trainer, the others serve its MPI evaluator.
+  std::unique_ptr<trainer::mpi::MpiSession> mpi;
+  try {
+    mpi = trainer::mpi::MpiSession::from_environment(&argc, &argv);
+  } catch (const std::exception& e) {
+    std::cerr << "trainer: " << e.what() << "\n";
+    return 1;
+  }
+  if (mpi && mpi->rank() != 0) {
+    auto log = std::make_shared<spdlog::logger>("trainer rank " + std::to_string(mpi->rank()),
+                                                std::make_shared<spdlog::sinks::stderr_color_sink_mt>());
+    return trainer::mpi::serve_worker(*mpi, trainer::registry::worker_evaluator_factory(log), log);
+  }
+  return run_trainer(argc, argv, mpi.get());
+}
+
+namespace {
+
+int run_trainer(int argc, char** argv, trainer::mpi::MpiSession* mpi) {
   trainer::GaConfig ga;
   trainer::EvaluatorSettings ev;
   ev.kind = "inprocess";  // the default for training: matches in this process (issue 6)
@@ -134,9 +157,25 @@ int main(int argc, char** argv) {
                "3v2, 42 with --biases; default: one per keeper, as the thesis)");
   app.add_option(
          "--evaluator", ev.kind,
-         "inprocess (matches in this process, deterministic), process (matches as processes) or fake (a function of "
-         "the genes, for tests)")
+         "inprocess (matches in this process, deterministic), mpi (in-process matches on every rank of an MPI job: "
+         "mpirun -np N trainer --evaluator mpi ...; the same results as inprocess), process (matches as processes) "
+         "or fake (a function of the genes, for tests)")
       ->capture_default_str();
+  app.add_option("--mpi-batch", ev.mpi.batch,
+                 "with --evaluator mpi: matches per batch handed to a rank's thread (small batches balance long and "
+                 "short matches)")
+      ->capture_default_str()
+      ->check(CLI::Range(1, 100000));
+  app.add_option("--mpi-timeout", ev.mpi.timeout_s,
+                 "with --evaluator mpi: a rank that holds work and sends nothing for this many seconds stops the run "
+                 "(then --resume)")
+      ->capture_default_str()
+      ->check(CLI::Range(1.0, 1e6));
+  app.add_option("--mpi-rank-evaluator", ev.mpi.inner,
+                 "with --evaluator mpi: what each rank plays, inprocess (default) or fake (instant, for measuring "
+                 "the dispatch)")
+      ->capture_default_str()
+      ->check(CLI::IsMember({"inprocess", "fake"}));
   std::string join_cycles = "seeded";
   app.add_option("--join-cycles", join_cycles,
                  "cycles between one player's join and the next's, so the players' vision timers start at different "
@@ -224,9 +263,9 @@ int main(int argc, char** argv) {
     if (jobs < 1 || jobs > 256)
       throw CLI::ValidationError("--jobs " + std::to_string(jobs) + " is out of range (1..256)");
     if (stop_after < -1) throw CLI::ValidationError("--stop-after-generation must be >= 0");
-    const auto& kinds = trainer::inprocess::evaluator_kinds();
+    const auto& kinds = trainer::registry::evaluator_kinds();
     if (std::find(kinds.begin(), kinds.end(), ev.kind) == kinds.end()) {
-      throw CLI::ValidationError("--evaluator " + ev.kind + " is not known (allowed: inprocess, process, fake)");
+      throw CLI::ValidationError("--evaluator " + ev.kind + " is not known (allowed: inprocess, mpi, process, fake)");
     }
     std::string command;
     for (int i = 0; i < argc; ++i) command += (i ? " " : "") + std::string(argv[i]);
@@ -284,7 +323,12 @@ int main(int argc, char** argv) {
       spec.command = command;
     }
     spec.evaluator.process.jobs = jobs;
-    spec.evaluator_factory = trainer::inprocess::evaluator_factory(spec.ga.common_seeds);
+    if (mpi != nullptr && mpi->size() > 1 && spec.evaluator.kind != "mpi") {
+      throw CLI::ValidationError("started by an MPI launcher with " + std::to_string(mpi->size()) +
+                                 " ranks but the evaluator is " + spec.evaluator.kind +
+                                 ": ranks 1.. would idle (use --evaluator mpi)");
+    }
+    spec.evaluator_factory = trainer::registry::evaluator_factory(spec.ga.common_seeds, mpi);
     spec.plot_script = plot_script;
     spec.stop_after_generation = stop_after;
 
@@ -311,3 +355,5 @@ int main(int argc, char** argv) {
     return 1;
   }
 }
+
+}  // namespace

@@ -165,7 +165,7 @@ nlohmann::json TrainingRun::final_benchmark_(const Individual& best) const {
   if (ev.final_episodes <= 0 || ev.kind == "fake") return out;
   std::vector<std::pair<std::string, EvaluatorSettings>> servers;
   EvaluatorSettings minisim = ev;
-  minisim.kind = "inprocess";
+  if (minisim.kind != "mpi") minisim.kind = "inprocess";  // the MPI evaluator plays in-process matches on every rank
   servers.emplace_back("minisim", minisim);
   if (!ev.final_rcssserver_cmd.empty()) {
     EvaluatorSettings rcss = ev;

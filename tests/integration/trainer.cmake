@@ -17,3 +17,11 @@ if(TARGET minisim AND TARGET keepaway_player)
     target_compile_definitions(trainer_integration_test PRIVATE KA_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
   endif()
 endif()
+# The trainer under mpirun: results equal across ranks, a killed or hung rank, resume (needs Open MPI's mpiexec).
+if(MPIEXEC_EXECUTABLE AND TARGET trainer)
+  ka_add_test(mpi_training_test
+    SOURCES ${CMAKE_CURRENT_LIST_DIR}/trainer/mpi_training_test.cpp
+    LIBS trainer_core)
+  add_dependencies(mpi_training_test trainer)
+  target_compile_definitions(mpi_training_test PRIVATE KA_MPIEXEC="${MPIEXEC_EXECUTABLE}")
+endif()

@@ -183,6 +183,14 @@ inline std::vector<std::string> read_lines(const std::filesystem::path& path) {
   return out;
 }
 
+/// A trainer run's generations.csv without its last (wall seconds) column: what a seed determines.
+inline std::string deterministic_columns(const std::filesystem::path& csv) {
+  std::istringstream in(slurp(csv));
+  std::string out;
+  for (std::string line; std::getline(in, line);) out += line.substr(0, line.rfind(',')) + "\n";
+  return out;
+}
+
 /// Polls `file` until it contains `text` (true) or `timeout` has passed (false).
 inline bool wait_for_text(const std::filesystem::path& file, const std::string& text,
                           std::chrono::milliseconds timeout) {

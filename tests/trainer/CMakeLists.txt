@@ -13,3 +13,4 @@ ka_add_test(trainer_test
   LIBS trainer_core)
 target_compile_definitions(trainer_test PRIVATE KA_TRAINER_TEST_DIR="${CMAKE_CURRENT_SOURCE_DIR}")
 add_subdirectory(inprocess)
+add_subdirectory(registry)

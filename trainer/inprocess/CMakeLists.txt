@@ -5,7 +5,6 @@ add_library(keepaway_inprocess
   match_setup.cpp
   in_process_match.cpp
   in_process_evaluator.cpp
-  evaluator_registry.cpp
   keepaway_env.cpp
   policy_evaluation.cpp
   sarsa_learning.cpp
@@ -13,8 +12,6 @@ add_library(keepaway_inprocess
 target_link_libraries(keepaway_inprocess PUBLIC ka_options trainer_core minisim_server keepaway spdlog::spdlog
                       Threads::Threads)
 
-# The trainer executable offers --evaluator inprocess (its default).
-target_link_libraries(trainer PRIVATE keepaway_inprocess)
 
 add_executable(evaluate_policy evaluate_policy_main.cpp)
 target_link_libraries(evaluate_policy PRIVATE keepaway_inprocess CLI11::CLI11)

@@ -22,18 +22,11 @@ namespace {
 
 namespace fs = std::filesystem;
 using ka::test::ChildProcess;
+using ka::test::deterministic_columns;
 using ka::test::slurp;
 
 const std::string kTrainer = std::string(KA_BIN_DIR) + "/trainer";
 const std::string kFakes = KA_TRAINER_TEST_DIR;
-
-/// generations.csv without its last (wall seconds) column.
-std::string deterministic_columns(const fs::path& csv) {
-  std::istringstream in(slurp(csv));
-  std::string out;
-  for (std::string line; std::getline(in, line);) out += line.substr(0, line.rfind(',')) + "\n";
-  return out;
-}
 
 /// Live processes whose command line contains `text`.
 int processes_mentioning(const std::string& text) {

@@ -5,5 +5,4 @@ ka_add_test(inprocess_test
     in_process_evaluator_test.cpp
     keepaway_env_test.cpp
     sarsa_learning_test.cpp
-    evaluator_registry_test.cpp
   LIBS keepaway_inprocess)

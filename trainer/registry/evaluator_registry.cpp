@@ -1,0 +1,67 @@
+// The trainer's evaluators, built in one place.
+#include "trainer/registry/evaluator_registry.hpp"
+
+#include "trainer/ga_config.hpp"
+#include "trainer/inprocess/in_process_evaluator.hpp"
+#include "trainer/mpi/mpi_evaluator.hpp"
+
+namespace trainer::registry {
+
+const std::vector<std::string>& evaluator_kinds() {
+  static const std::vector<std::string> kinds{"inprocess", "mpi", "process", "fake"};
+  return kinds;
+}
+
+namespace {
+
+/// One rank's evaluator of the MPI evaluator: single requests, called from the rank's threads.
+std::unique_ptr<Evaluator> rank_evaluator(const EvaluatorSettings& s, const GenomeLayout& layout,
+                                          std::shared_ptr<spdlog::logger> logger, bool paired_episodes) {
+  EvaluatorSettings one = s;
+  one.kind = s.mpi.inner;
+  one.process.jobs = 1;
+  return make_any_evaluator(one, layout, std::move(logger), paired_episodes);
+}
+
+}  // namespace
+
+std::unique_ptr<Evaluator> make_any_evaluator(const EvaluatorSettings& s, const GenomeLayout& layout,
+                                              std::shared_ptr<spdlog::logger> logger, bool paired_episodes,
+                                              mpi::MpiSession* session) {
+  if (s.kind == "mpi") {
+    GaConfig shape;
+    shape.layout = layout;
+    const nlohmann::json config{{"settings", to_json(s)}, {"ga", to_json(shape)}, {"paired", paired_episodes}};
+    mpi::MpiEvaluatorOptions o;
+    o.jobs = s.process.jobs;
+    o.batch_requests = s.mpi.batch;
+    o.timeout_s = s.mpi.timeout_s;
+    return std::make_unique<mpi::MpiEvaluator>(session, o, config, rank_evaluator(s, layout, logger, paired_episodes),
+                                               logger);
+  }
+  if (s.kind != "inprocess") return make_evaluator(s, layout, std::move(logger));
+  inprocess::InProcessEvaluatorOptions o;
+  o.layout = layout;
+  o.jobs = s.process.jobs;
+  o.server_args = s.process.server_args;
+  o.paired_episodes = paired_episodes;
+  o.join_cycles = s.join_cycles;
+  return std::make_unique<inprocess::InProcessEvaluator>(o, std::move(logger));
+}
+
+decltype(RunSpec::evaluator_factory) evaluator_factory(bool paired_episodes, mpi::MpiSession* session) {
+  return [paired_episodes, session](const EvaluatorSettings& s, const GenomeLayout& layout,
+                                    std::shared_ptr<spdlog::logger> logger) {
+    return make_any_evaluator(s, layout, std::move(logger), paired_episodes, session);
+  };
+}
+
+mpi::WorkerEvaluatorFactory worker_evaluator_factory(std::shared_ptr<spdlog::logger> logger) {
+  return [logger](const nlohmann::json& config) -> std::shared_ptr<Evaluator> {
+    const EvaluatorSettings s = evaluator_settings_from_json(config.at("settings"));
+    const GenomeLayout layout = ga_config_from_json(config.at("ga")).layout;
+    return rank_evaluator(s, layout, logger, config.at("paired").get<bool>());
+  };
+}
+
+}  // namespace trainer::registry

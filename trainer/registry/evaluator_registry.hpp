@@ -1,0 +1,35 @@
+// Every evaluator the trainer can use, built in one place above trainer_core: "inprocess" (matches in this process)
+// and "mpi" (in-process matches on every rank of an MPI job) here, "process" and "fake" through
+// trainer::make_evaluator.
+#pragma once
+
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "trainer/evaluator_factory.hpp"
+#include "trainer/mpi/mpi_worker.hpp"
+#include "trainer/training_run.hpp"
+
+namespace trainer::mpi {
+class MpiSession;
+}
+
+namespace trainer::registry {
+
+/// The kinds --evaluator accepts, in the order help texts list them.
+const std::vector<std::string>& evaluator_kinds();
+
+/// Builds the evaluator `settings.kind` names; `paired_episodes` (--common-seeds) for in-process matches; `session`
+/// (may be null: this process alone) for "mpi". Throws std::invalid_argument on an unknown kind or bad options.
+std::unique_ptr<Evaluator> make_any_evaluator(const EvaluatorSettings& settings, const GenomeLayout& layout,
+                                              std::shared_ptr<spdlog::logger> logger, bool paired_episodes,
+                                              mpi::MpiSession* session = nullptr);
+
+/// make_any_evaluator as RunSpec::evaluator_factory takes it.
+decltype(RunSpec::evaluator_factory) evaluator_factory(bool paired_episodes, mpi::MpiSession* session = nullptr);
+
+/// What an MPI worker rank builds from the configuration rank 0's MPI evaluator sends it.
+mpi::WorkerEvaluatorFactory worker_evaluator_factory(std::shared_ptr<spdlog::logger> logger);
+
+}  // namespace trainer::registry
