@@ -107,6 +107,15 @@ void KeepawayAgent::on_datagram(std::string_view text, std::vector<std::string>&
     log_->warn("dropped a datagram: {}", err->to_string());
     return;
   }
+  handle_(msg_, out);
+}
+
+void KeepawayAgent::on_message(const proto::Message& message, std::vector<std::string>& out) {
+  ++stats_.datagrams;
+  handle_(message, out);
+}
+
+void KeepawayAgent::handle_(const proto::Message& message, std::vector<std::string>& out) {
   std::visit(
       [&](const auto& m) {
         using T = std::decay_t<decltype(m)>;
@@ -131,10 +140,10 @@ void KeepawayAgent::on_datagram(std::string_view text, std::vector<std::string>&
           ++stats_.server_errors;
           log_->warn("server error: {}", m.what);
         } else {
-          wm_.on_message(msg_);
+          wm_.on_message(message);
         }
       },
-      msg_);
+      message);
 }
 
 }  // namespace keepaway

@@ -60,6 +60,9 @@ class KeepawayAgent {
   std::string init_command() const;
   /// Handles one datagram; appends the datagrams to send to `out`.
   void on_datagram(std::string_view text, std::vector<std::string>& out);
+  /// The same for a message already decoded (in-process matches hand sees over as records; what the agent does
+  /// with one is what it does with its text).
+  void on_message(const rcss::protocol::Message& message, std::vector<std::string>& out);
   /// One cycle's decision from the current world model (what on_datagram sends on (think) or sense_body).
   CycleCommands decide();
 
@@ -76,6 +79,7 @@ class KeepawayAgent {
   const AgentConfig& config() const { return config_; }
 
  private:
+  void handle_(const rcss::protocol::Message& message, std::vector<std::string>& out);
   void fuse_hear(const rcss::protocol::Hear& hear);
   void act(std::vector<std::string>& out, bool done);
   void note_commands(const CycleCommands& c);

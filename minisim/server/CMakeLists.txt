@@ -1,6 +1,7 @@
 # minisim_server: handshake, sessions, per-version encoding, clocks, UDP front end; and the minisim executable.
 add_library(minisim_server
   command_parser.cpp
+  decoded_sensations.cpp
   encoders.cpp
   game_log_writer.cpp
   show_text.cpp

@@ -332,9 +332,7 @@ void Server::handle_player(ClientId client, Session& s, const cmd::ClientCommand
     return;
   }
   if (std::holds_alternative<cmd::SenseBodyRequest>(c)) {
-    text_.clear();
-    encode_sense_body(sim_->body_sensation(s.player), s.version, text_);
-    send(client, text_);
+    send_sense_body(client, s);
     return;
   }
   if (std::holds_alternative<cmd::Score>(c)) {
@@ -582,9 +580,7 @@ void Server::send_sense_bodies() {
   for (ClientId client : order_) {
     const Session& s = sessions_[client];
     if (s.kind != ClientKind::kPlayer) continue;
-    text_.clear();
-    encode_sense_body(sim_->body_sensation(s.player), s.version, text_);
-    send(client, text_);
+    send_sense_body(client, s);
   }
   for (ClientId client : order_) {
     const Session& s = sessions_[client];
@@ -594,8 +590,23 @@ void Server::send_sense_bodies() {
   }
 }
 
+void Server::send_sense_body(ClientId client, const Session& s) {
+  const BodySensation& body = sim_->body_sensation(s.player);
+  if (outbox_.send_sense_body(client, body, s.version)) {
+    ++stats_.datagrams_out;
+    return;
+  }
+  text_.clear();
+  encode_sense_body(body, s.version, text_);
+  send(client, text_);
+}
+
 void Server::send_see(ClientId client, const Session& s) {
   sim_->visual_sensation(s.player, visual_);
+  if (outbox_.send_see(client, visual_, s.version)) {
+    ++stats_.datagrams_out;
+    return;
+  }
   text_.clear();
   encode_see(visual_, s.version, text_);
   send(client, text_);

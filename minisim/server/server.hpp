@@ -35,6 +35,11 @@ class Outbox {
   virtual void send(ClientId client, std::string_view text) = 0;
   /// Forgets a client (bye, refused init): its reply socket can be closed.
   virtual void drop(ClientId client) = 0;
+  /// A player's see as its record, for an in-process receiver that reads records: true when taken (no text is
+  /// written); false, the default, has the server send the text.
+  virtual bool send_see(ClientId /*client*/, const VisualSensation& /*see*/, int /*version*/) { return false; }
+  /// The same for a player's sense_body.
+  virtual bool send_sense_body(ClientId /*client*/, const BodySensation& /*body*/, int /*version*/) { return false; }
 };
 
 /// Behaviour that is not an rcssserver parameter.
@@ -112,6 +117,7 @@ class Server {
   void send_referee_hears();
   void send_sense_bodies();
   void send_see(ClientId client, const Session& s);
+  void send_sense_body(ClientId client, const Session& s);
   void send_visual_tick();
   void send_synch_visuals();
   void send_coach_visuals();

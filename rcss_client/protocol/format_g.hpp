@@ -12,6 +12,10 @@ inline constexpr int kFormatG6Chars = 32;
 /// chars, not NUL-terminated); returns one past the last char written. Plain decimals take an exact fast path.
 char* format_g6(double value, char* buf);
 
+/// The double that reading format_g6(value) back gives (correctly rounded, as from_chars and the decoder read it),
+/// without the text: what an in-process receiver of a typed message must see to match the text path bit for bit.
+double g6_value(double value);
+
 /// Appends format_g6(value) to `out`.
 void append_g6(std::string& out, double value);
 

@@ -34,7 +34,9 @@ struct Vec2 {
   constexpr bool operator==(const Vec2&) const = default;
 
   /// Length in the vector's unit.
-  double norm() const { return std::hypot(x, y); }
+  /// sqrt(x^2 + y^2) as rcssserver computes it (PVector::r), not std::hypot: the same bits as the server, and
+  /// several times faster.
+  double norm() const { return std::sqrt(x * x + y * y); }
   constexpr double norm2() const { return x * x + y * y; }
   /// Direction in degrees, (-180, 180].
   double dir_deg() const;

@@ -87,26 +87,32 @@ struct SenseBody {
     int movable = 0, expires = 0;
     double target_dist = 0.0, target_dir_deg = 0.0;
     int count = 0;
+    bool operator==(const Arm&) const = default;
   } arm;
   struct Focus {
     Side side = Side::kNeutral;  ///< kNeutral: (target none)
     int unum = 0;
     int count = 0;
+    bool operator==(const Focus&) const = default;
   } focus;
   struct Tackle {
     int expires = 0, count = 0;
+    bool operator==(const Tackle&) const = default;
   } tackle;
   /// (collision none) or any of ball, player, post.
   bool collided_ball = false, collided_player = false, collided_post = false;
   struct Foul {
     int charged = 0;
     std::string card = "none";  ///< none, yellow or red
+    bool operator==(const Foul&) const = default;
   };
   std::optional<Foul> foul;  ///< v14+
   struct FocusPoint {
     double dist = 0.0, dir_deg = 0.0;
+    bool operator==(const FocusPoint&) const = default;
   };
   std::optional<FocusPoint> focus_point;  ///< v19
+  bool operator==(const SenseBody&) const = default;
 };
 
 /// A flag or goal in a see: (f t r 10) 13.2 -9 0 0. `behind` marks the nameless (F) / (G) forms.
@@ -117,6 +123,7 @@ struct SeenLandmark {
   double dist = 0.0;      ///< m
   double dir_deg = 0.0;   ///< relative to the head direction
   std::optional<double> dist_chg, dir_chg_deg;
+  bool operator==(const SeenLandmark&) const = default;
 };
 
 /// (l l|r|t|b) dist dir.
@@ -125,6 +132,7 @@ struct SeenLine {
   bool dir_only = false;  ///< low view quality: only the direction was sent, dist is 0
   double dist = 0.0;
   double dir_deg = 0.0;
+  bool operator==(const SeenLine&) const = default;
 };
 
 /// (b) or (B).
@@ -135,6 +143,7 @@ struct SeenBall {
   double dir_deg = 0.0;
   std::optional<double> dist_chg;     ///< m/cycle radial
   std::optional<double> dir_chg_deg;  ///< deg/cycle
+  bool operator==(const SeenBall&) const = default;
 };
 
 /// (p "TEAM" UNUM goalie) dist dir [distchg dirchg [body head]] [pointdir] [t|k], or (p) / (P).
@@ -150,6 +159,7 @@ struct SeenPlayer {
   std::optional<double> body_dir_deg, head_dir_deg;  ///< relative to the observer's head direction
   std::optional<double> point_dir_deg;
   bool tackling = false, kicking = false;
+  bool operator==(const SeenPlayer&) const = default;
 };
 
 /// (see T ...).
@@ -159,6 +169,7 @@ struct See {
   std::vector<SeenLine> lines;
   std::optional<SeenBall> ball;
   std::vector<SeenPlayer> players;
+  bool operator==(const See&) const = default;
 };
 
 /// Who a (hear ...) is from.

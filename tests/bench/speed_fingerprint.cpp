@@ -45,10 +45,11 @@ class ByteCounter final : public spdlog::sinks::base_sink<spdlog::details::null_
 int main(int argc, char** argv) {
   if (argc > 1 && (std::strcmp(argv[1], "--help") == 0 || std::strcmp(argv[1], "-h") == 0)) {
     std::printf(
-        "usage: speed_fingerprint [SEED=42] [TURNS=3000] [bytes]\n"
+        "usage: speed_fingerprint [SEED=42] [TURNS=3000] [bytes|text]\n"
         "  plays a fixed-seed in-process 3v2 match for TURNS lockstep turns and prints its .kwy lines and a hash\n"
         "  of the server state and every agent's beliefs after each turn (compare two builds' outputs with cmp);\n"
-        "  with 'bytes', prints the datagrams and bytes the agents receive and send per cycle instead.\n");
+        "  with 'bytes', prints the datagrams and bytes the agents receive and send per cycle instead; with 'text',\n"
+        "  sees and sense_bodies go to the agents as text (the reference path), not as decoded records.\n");
     return 0;
   }
   const std::uint64_t seed = argc > 1 ? std::strtoull(argv[1], nullptr, 10) : 42;
@@ -56,6 +57,7 @@ int main(int argc, char** argv) {
   trainer::inprocess::MatchOptions o;
   o.setup.seed = seed;
   const bool bytes = argc > 3 && std::strcmp(argv[3], "bytes") == 0;
+  o.typed_messages = !(argc > 3 && std::strcmp(argv[3], "text") == 0) && !bytes;
   auto counter = std::make_shared<ByteCounter>();
   if (bytes) {
     o.logger = std::make_shared<spdlog::logger>("count", counter);

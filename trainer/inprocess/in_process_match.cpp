@@ -9,6 +9,8 @@
 #include <stdexcept>
 
 #include "keepaway_agent/join_gaps.hpp"
+#include "minisim/server/decoded_sensations.hpp"
+#include "minisim/server/encoders.hpp"
 #include "trainer/classic_setup.hpp"
 
 namespace trainer::inprocess {
@@ -27,35 +29,95 @@ std::shared_ptr<spdlog::logger> silent_logger() {
 
 }  // namespace
 
-/// Replies queued per client (player clients are 1..n+m), kept in send order; buffers are reused.
+/// Replies queued per client (player clients are 1..n+m), kept in send order; buffers are reused. With typed sees a
+/// see or sense_body is queued as its decoded record.
 class InProcessMatch::QueueOutbox final : public minisim::server::Outbox {
  public:
-  explicit QueueOutbox(std::size_t players) : queues_(players) {}
+  /// One queued message: its text, or (typed) a decoded see or sense_body.
+  struct Item {
+    std::string text;
+    bool typed = false;
+    rcss::protocol::Message message;
+  };
+  /// `typed`: sees and sense_bodies go as records; `keep_text`: a record also carries the text it stands for (for
+  /// on_delivery).
+  QueueOutbox(std::size_t players, bool typed, bool keep_text)
+      : queues_(players), typed_(typed), keep_text_(keep_text) {}
   void send(ClientId client, std::string_view text) override {
-    if (client == 0 || client > queues_.size()) return;  // the trainer's replies are not needed
-    Queue& q = queues_[client - 1];
-    if (q.size == q.items.size()) q.items.emplace_back();
-    q.items[q.size++].assign(text);
-    ++pending_;
+    if (Item* item = next_(client)) {
+      item->typed = false;
+      item->text.assign(text);
+    }
+  }
+  bool send_see(ClientId client, const minisim::VisualSensation& see, int version) override {
+    Item* item = typed_slot_(client);
+    if (item == nullptr) return false;
+    auto* record = std::get_if<rcss::protocol::See>(&item->message);
+    if (record == nullptr) record = &item->message.emplace<rcss::protocol::See>();  // later sees reuse its vectors
+    if (!minisim::server::decoded_see(see, version, *record)) return false;
+    if (keep_text_) {
+      item->text.clear();
+      minisim::server::encode_see(see, version, item->text);
+    }
+    commit_typed_(client);
+    return true;
+  }
+  bool send_sense_body(ClientId client, const minisim::BodySensation& body, int version) override {
+    Item* item = typed_slot_(client);
+    if (item == nullptr) return false;
+    auto* record = std::get_if<rcss::protocol::SenseBody>(&item->message);
+    if (record == nullptr) record = &item->message.emplace<rcss::protocol::SenseBody>();
+    minisim::server::decoded_sense_body(body, version, *record);
+    if (keep_text_) {
+      item->text.clear();
+      minisim::server::encode_sense_body(body, version, item->text);
+    }
+    commit_typed_(client);
+    return true;
   }
   void drop(ClientId) override {}
   /// Any datagram waiting?
   bool pending() const { return pending_ > 0; }
-  /// Moves client `index`'s datagrams into `out` (swapped, so both keep their buffers); returns their count.
-  std::size_t take(std::size_t index, std::vector<std::string>& out) {
+  /// Moves client `index`'s datagrams out of its queue (swapped into delivered(), so both keep their buffers);
+  /// returns their count.
+  std::size_t take(std::size_t index) {
     Queue& q = queues_[index];
     const std::size_t n = q.size;
-    out.swap(q.items);
+    delivering_.swap(q.items);
     q.size = 0;
     pending_ -= n;
     return n;
   }
+  /// Message k of the last take().
+  const Item& delivered(std::size_t k) const { return delivering_[k]; }
 
  private:
   struct Queue {
-    std::vector<std::string> items;
+    std::vector<Item> items;
     std::size_t size = 0;
   };
+  /// The next free item of a player's queue for a typed message (not yet queued), or null when not typed.
+  Item* typed_slot_(ClientId client) {
+    if (!typed_ || client == 0 || client > queues_.size()) return nullptr;
+    Queue& q = queues_[client - 1];
+    if (q.size == q.items.size()) q.items.emplace_back();
+    return &q.items[q.size];
+  }
+  void commit_typed_(ClientId client) {
+    Queue& q = queues_[client - 1];
+    q.items[q.size++].typed = true;
+    ++pending_;
+  }
+  Item* next_(ClientId client) {
+    if (client == 0 || client > queues_.size()) return nullptr;  // the trainer's replies are not needed
+    Queue& q = queues_[client - 1];
+    if (q.size == q.items.size()) q.items.emplace_back();
+    ++pending_;
+    return &q.items[q.size++];
+  }
+  std::vector<Item> delivering_;
+  bool typed_;
+  bool keep_text_;
   std::vector<Queue> queues_;
   std::size_t pending_ = 0;
 };
@@ -65,7 +127,8 @@ InProcessMatch::InProcessMatch(MatchOptions options)
   const MatchSetup& s = options_.setup;
   auto log = options_.logger ? options_.logger : silent_logger();
   const int players = s.keepers + s.takers;
-  outbox_ = std::make_unique<QueueOutbox>(static_cast<std::size_t>(players));
+  outbox_ = std::make_unique<QueueOutbox>(static_cast<std::size_t>(players), options_.typed_messages,
+                                          static_cast<bool>(options_.on_delivery));
   minisim::server::ServerOptions so;
   so.max_episodes = 0;  // run() decides when to stop
   if (options_.paired_episodes) so.episode_reseed = match_stream_seed(s.seed, "episodes");
@@ -99,14 +162,20 @@ InProcessMatch::InProcessMatch(MatchOptions options)
 InProcessMatch::~InProcessMatch() = default;
 
 void InProcessMatch::pump() {
-  std::vector<std::string> in;
   while (outbox_->pending()) {
     for (std::size_t i = 0; i < agents_.size(); ++i) {
-      const std::size_t n = outbox_->take(i, in);
+      const std::size_t n = outbox_->take(i);
       const auto client = static_cast<ClientId>(i + 1);
       for (std::size_t k = 0; k < n; ++k) {
         replies_.clear();
-        agents_[i]->on_datagram(in[k], replies_);
+        const QueueOutbox::Item& item = outbox_->delivered(k);
+        if (item.typed) {
+          agents_[i]->on_message(item.message, replies_);
+        } else {
+          agents_[i]->on_datagram(item.text, replies_);
+        }
+        if (options_.on_delivery)
+          options_.on_delivery(static_cast<int>(i), item.text, item.typed ? &item.message : nullptr, replies_);
         for (const auto& r : replies_) server_->receive(ClientKind::kPlayer, client, r, now_ms_);
       }
     }

@@ -45,6 +45,16 @@ struct MatchOptions {
   int join_cycles = 0;
   bool paired_episodes = false;            ///< reseed the server at every episode from the match seed (see minisim)
   std::shared_ptr<spdlog::logger> logger;  ///< server and agent logs (null: silent)
+  /// Players get their sees and sense_bodies as decoded records (minisim::server::decoded_see,
+  /// decoded_sense_body), not as text to parse: the same numbers bit for bit, so the same match (the golden test
+  /// checks it), in about half the time. false: every message as text, the reference path.
+  bool typed_messages = true;
+  /// Called after every message a player received, with its text (for a record: the text it stands for), the
+  /// record it got instead of the text (null when it got the text) and the datagrams it sent in answer (for the
+  /// golden test; null: none).
+  std::function<void(int player, std::string_view text, const rcss::protocol::Message* typed,
+                     const std::vector<std::string>& sent)>
+      on_delivery;
 };
 
 /// A match in one thread: no sockets, no threads, no sleeping, no wall clock. The agents run the same decode,

@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <bit>
+#include <charconv>
 #include <cmath>
 #include <cstdint>
 #include <cstdio>
@@ -104,6 +105,44 @@ TEST(FormatG6, AppendsToAString) {
   append_g6(s, 3.25);
   append_g6(s, -0.5);
   EXPECT_EQ(s, "x 3.25-0.5");
+}
+
+}  // namespace
+}  // namespace rcss::protocol
+
+namespace rcss::protocol {
+namespace {
+
+/// What a reader of format_g6's text gets back (from_chars rounds correctly, as the decoder does).
+double read_back(double v) {
+  char buf[kFormatG6Chars];
+  char* end = format_g6(v, buf);
+  double out = 0.0;
+  std::from_chars(buf, end, out);
+  return out;
+}
+
+int value_mismatches(double v) {
+  const double a = g6_value(v), b = read_back(v);
+  return std::bit_cast<std::uint64_t>(a) == std::bit_cast<std::uint64_t>(b) ? 0 : 1;
+}
+
+TEST(G6Value, IsTheValueTheTextReadsBackAsBitForBit) {
+  std::mt19937_64 rng(13);
+  std::uniform_real_distribution<double> exponent(-7.0, 8.0), u(-200.0, 200.0);
+  int bad = 0;
+  for (int i = 0; i < 300000; ++i) {
+    const double v = std::pow(10.0, exponent(rng)) * ((rng() & 1) ? 1.0 : -1.0);
+    const double x = u(rng);
+    bad +=
+        value_mismatches(v) + value_mismatches(std::rint(x * 10.0) / 10.0) + value_mismatches(std::rint(x / 0.1) * 0.1);
+    bad += value_mismatches(std::exp(std::rint(std::log(std::fabs(x) + 1e-3) / 0.01) * 0.01));
+    bad += value_mismatches(std::rint(x)) + value_mismatches(x / 7.0);
+  }
+  for (double v : {0.0, -0.0, 1.0, -12.5, 0.0001, 0.00001, 999999.4, 999999.6, 130600.0, 9.9999996, 1234567.0, 3e-5})
+    bad += value_mismatches(v);
+  EXPECT_EQ(bad, 0);
+  EXPECT_TRUE(std::signbit(g6_value(-0.0)));
 }
 
 }  // namespace

@@ -5,4 +5,6 @@ ka_add_test(inprocess_test
     in_process_evaluator_test.cpp
     keepaway_env_test.cpp
     sarsa_learning_test.cpp
+    typed_messages_golden_test.cpp
   LIBS keepaway_inprocess)
+target_compile_definitions(inprocess_test PRIVATE KA_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
