@@ -23,10 +23,21 @@ MpiEvaluator::MpiEvaluator(MpiSession* session, MpiEvaluatorOptions options, con
   if (!local_) throw std::invalid_argument("MpiEvaluator needs a local evaluator");
   pool_ = std::make_unique<BatchPool>(options_.jobs);
   shares_.push_back(RankShare{0, session_ ? session_->host() : std::string("local"), 0, 0, 0.0});
+  // mpirun binds each rank to one core unless told otherwise: --jobs threads would then share it.
+  const auto check_cores = [&](int rank, int cores) {
+    if (log_ && cores > 0 && cores < options_.jobs) {
+      log_->warn(
+          "mpi: rank {} may run on {} core(s) but has {} threads (--jobs): they share them. Start with mpirun "
+          "--bind-to none (or --map-by slot:PE={}), or srun --cpus-per-task={}",
+          rank, cores, options_.jobs, options_.jobs, options_.jobs);
+    }
+  };
+  if (session_ != nullptr) check_cores(0, usable_cores());
   if (session_ != nullptr && session_->size() > 1) {
     for (const RankInfo& w : session_->workers()) {
       shares_.push_back(RankShare{w.rank, w.host, 0, 0, 0.0});
       if (log_) log_->info("mpi: rank {} on {} (pid {}), {} threads", w.rank, w.host, w.pid, options_.jobs);
+      check_cores(w.rank, w.cores);
     }
     id_ = session_->next_evaluator_id();
     const auto bytes = nlohmann::json::to_msgpack(

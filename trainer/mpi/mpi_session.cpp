@@ -2,6 +2,7 @@
 #include "trainer/mpi/mpi_session.hpp"
 
 #include <mpi.h>
+#include <sched.h>
 #include <unistd.h>
 
 #include <cstdlib>
@@ -11,6 +12,13 @@
 #include <nlohmann/json.hpp>
 
 namespace trainer::mpi {
+
+int usable_cores() {
+  cpu_set_t set;
+  CPU_ZERO(&set);
+  if (sched_getaffinity(0, sizeof set, &set) != 0) return 0;
+  return CPU_COUNT(&set);
+}
 
 bool launched_by_mpi() {
   for (const char* name : {"OMPI_COMM_WORLD_SIZE", "PMI_SIZE", "PMIX_RANK", "PMI_RANK"}) {
@@ -131,7 +139,8 @@ const std::vector<RankInfo>& MpiSession::workers() {
       const Message m = receive(r);
       if (m.tag != kHello) throw std::runtime_error("rank " + std::to_string(r) + " did not start with a hello");
       const auto j = nlohmann::json::from_msgpack(m.bytes);
-      all[static_cast<std::size_t>(r - 1)] = RankInfo{r, j.at("host").get<std::string>(), j.at("pid").get<long>()};
+      all[static_cast<std::size_t>(r - 1)] =
+          RankInfo{r, j.at("host").get<std::string>(), j.at("pid").get<long>(), j.value("cores", 0)};
     }
     workers_ = std::move(all);
   }

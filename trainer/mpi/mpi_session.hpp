@@ -30,7 +30,11 @@ struct RankInfo {
   int rank = 0;
   std::string host;
   long pid = 0;
+  int cores = 0;  ///< CPUs the rank may run on (its affinity mask: mpirun binds ranks to one core by default)
 };
+
+/// CPUs this process may run on.
+int usable_cores();
 
 /// MPI_COMM_WORLD for one process; only the thread that made it may call it (MPI_THREAD_FUNNELED).
 class MpiSession {

@@ -11,9 +11,9 @@
 namespace trainer::mpi {
 
 int serve_worker(MpiSession& session, const WorkerEvaluatorFactory& factory, std::shared_ptr<spdlog::logger> log) {
-  session.send(
-      0, kHello,
-      nlohmann::json::to_msgpack(nlohmann::json{{"host", session.host()}, {"pid", static_cast<long>(getpid())}}));
+  session.send(0, kHello,
+               nlohmann::json::to_msgpack(nlohmann::json{
+                   {"host", session.host()}, {"pid", static_cast<long>(getpid())}, {"cores", usable_cores()}}));
   std::map<int, std::shared_ptr<Evaluator>> evaluators;
   std::unique_ptr<BatchPool> pool;
   try {

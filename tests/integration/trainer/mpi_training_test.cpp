@@ -180,7 +180,7 @@ TEST_F(MpiTraining, AHungWorkerIsNamedAndStopsTheRun) {
 TEST_F(MpiTraining, AnEvaluatorThatCannotUseTheRanksIsRefused) {
   auto argv = mpirun(2);
   for (const auto& a : small_run(root_ / "refused", "inprocess", 1)) argv.push_back(a);
-  EXPECT_NE(run(argv, "refused"), 0);
+  EXPECT_EQ(run(argv, "refused"), 2);  // mpirun passes on rank 0's exit code: a command-line error
   EXPECT_NE(output("refused").find("ranks 1.. would idle (use --evaluator mpi)"), std::string::npos)
       << output("refused");
   EXPECT_FALSE(fs::exists(root_ / "refused")) << "a run folder before the command line was known good";
