@@ -17,7 +17,6 @@
 #include "keepaway_agent/join_gaps.hpp"
 #include "keepaway_agent/policy_file.hpp"
 #include "trainer/mpi/mpi_session.hpp"
-#include "trainer/mpi/mpi_worker.hpp"
 #include "trainer/policy_export.hpp"
 #include "trainer/registry/evaluator_registry.hpp"
 #include "trainer/run_files.hpp"
@@ -52,19 +51,9 @@ int run_trainer(int argc, char** argv, trainer::mpi::MpiSession* mpi);
 
 int main(int argc, char** argv) {
   // Under mpirun or srun every rank starts here; rank 0 is the trainer, the others serve its MPI evaluator.
-  std::unique_ptr<trainer::mpi::MpiSession> mpi;
-  try {
-    mpi = trainer::mpi::MpiSession::from_environment(&argc, &argv);
-  } catch (const std::exception& e) {
-    std::cerr << "trainer: " << e.what() << "\n";
-    return 1;
-  }
-  if (mpi && mpi->rank() != 0) {
-    auto log = std::make_shared<spdlog::logger>("trainer rank " + std::to_string(mpi->rank()),
-                                                std::make_shared<spdlog::sinks::stderr_color_sink_mt>());
-    return trainer::mpi::serve_worker(*mpi, trainer::registry::worker_evaluator_factory(log), log);
-  }
-  return run_trainer(argc, argv, mpi.get());
+  auto start = trainer::registry::start_rank(&argc, &argv, "trainer");
+  if (start.worker_exit) return *start.worker_exit;
+  return run_trainer(argc, argv, start.session.get());
 }
 
 namespace {

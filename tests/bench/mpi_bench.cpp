@@ -31,17 +31,11 @@ double thread_cpu_s() {
 }  // namespace
 
 int main(int argc, char** argv) {
-  std::unique_ptr<trainer::mpi::MpiSession> mpi;
-  try {
-    mpi = trainer::mpi::MpiSession::from_environment(&argc, &argv);
-  } catch (const std::exception& e) {
-    std::cerr << "bench_mpi: " << e.what() << "\n";
-    return 1;
-  }
+  auto start = trainer::registry::start_rank(&argc, &argv, "bench_mpi");
+  if (start.worker_exit) return *start.worker_exit;
+  trainer::mpi::MpiSession* mpi = start.session.get();
   auto log = std::make_shared<spdlog::logger>("bench_mpi", std::make_shared<spdlog::sinks::stderr_color_sink_mt>());
   log->set_level(spdlog::level::warn);
-  if (mpi && mpi->rank() != 0)
-    return trainer::mpi::serve_worker(*mpi, trainer::registry::worker_evaluator_factory(log), log);
 
   CLI::App app{"bench_mpi: episodes per second of the MPI evaluator and rank 0's time per handed-out batch"};
   std::string inner = "fake";
@@ -79,7 +73,7 @@ int main(int argc, char** argv) {
   s.mpi.batch = batch;
   s.process.jobs = jobs;
   s.join_cycles = keepaway::kSeededJoinGaps;  // the trainer's default
-  auto evaluator = trainer::registry::make_any_evaluator(s, layout, log, false, mpi.get());
+  auto evaluator = trainer::registry::make_any_evaluator(s, layout, log, false, mpi);
   auto& mpi_eval = dynamic_cast<trainer::mpi::MpiEvaluator&>(*evaluator);
   std::mt19937_64 rng(seed);
   std::vector<trainer::Genome> genomes;

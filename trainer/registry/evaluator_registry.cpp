@@ -1,6 +1,10 @@
 // The trainer's evaluators, built in one place.
 #include "trainer/registry/evaluator_registry.hpp"
 
+#include <iostream>
+
+#include <spdlog/sinks/stdout_color_sinks.h>
+
 #include "trainer/ga_config.hpp"
 #include "trainer/inprocess/in_process_evaluator.hpp"
 #include "trainer/mpi/mpi_evaluator.hpp"
@@ -62,6 +66,23 @@ mpi::WorkerEvaluatorFactory worker_evaluator_factory(std::shared_ptr<spdlog::log
     const GenomeLayout layout = ga_config_from_json(config.at("ga")).layout;
     return rank_evaluator(s, layout, logger, config.at("paired").get<bool>());
   };
+}
+
+RankStart start_rank(int* argc, char*** argv, const std::string& program) {
+  RankStart start;
+  try {
+    start.session = mpi::MpiSession::from_environment(argc, argv);
+  } catch (const std::exception& e) {
+    std::cerr << program << ": " << e.what() << "\n";
+    start.worker_exit = 1;
+    return start;
+  }
+  if (start.session && start.session->rank() != 0) {
+    auto log = std::make_shared<spdlog::logger>(program + " rank " + std::to_string(start.session->rank()),
+                                                std::make_shared<spdlog::sinks::stderr_color_sink_mt>());
+    start.worker_exit = mpi::serve_worker(*start.session, worker_evaluator_factory(log), log);
+  }
+  return start;
 }
 
 }  // namespace trainer::registry

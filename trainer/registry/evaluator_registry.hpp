@@ -4,16 +4,14 @@
 #pragma once
 
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
 #include "trainer/evaluator_factory.hpp"
+#include "trainer/mpi/mpi_session.hpp"
 #include "trainer/mpi/mpi_worker.hpp"
 #include "trainer/training_run.hpp"
-
-namespace trainer::mpi {
-class MpiSession;
-}
 
 namespace trainer::registry {
 
@@ -31,5 +29,14 @@ decltype(RunSpec::evaluator_factory) evaluator_factory(bool paired_episodes, mpi
 
 /// What an MPI worker rank builds from the configuration rank 0's MPI evaluator sends it.
 mpi::WorkerEvaluatorFactory worker_evaluator_factory(std::shared_ptr<spdlog::logger> logger);
+
+/// How a program that offers --evaluator mpi starts: MPI when an MPI launcher started it (`session`, else null), and
+/// on a worker rank (not 0) the whole life of that rank, serving rank 0 (`worker_exit` its exit code). `program`
+/// names the process in messages and logs.
+struct RankStart {
+  std::unique_ptr<mpi::MpiSession> session;
+  std::optional<int> worker_exit;
+};
+RankStart start_rank(int* argc, char*** argv, const std::string& program);
 
 }  // namespace trainer::registry
