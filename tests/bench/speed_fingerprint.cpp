@@ -7,22 +7,10 @@
 #include <cstdlib>
 #include <cstring>
 
+#include "tests/support/match_fingerprint.hpp"
 #include "trainer/inprocess/in_process_match.hpp"
 
 namespace {
-
-struct Fnv {
-  std::uint64_t h = 1469598103934665603ULL;
-  void bytes(const void* p, std::size_t n) {
-    const auto* b = static_cast<const unsigned char*>(p);
-    for (std::size_t i = 0; i < n; ++i) h = (h ^ b[i]) * 1099511628211ULL;
-  }
-  void d(double x) { bytes(&x, sizeof x); }
-  void v(rcss::protocol::Vec2 p) {
-    d(p.x);
-    d(p.y);
-  }
-};
 
 /// Counts the "recv ..." and "send ..." trace lines of the agents: datagrams and payload bytes.
 class ByteCounter final : public spdlog::sinks::base_sink<spdlog::details::null_mutex> {
@@ -64,37 +52,10 @@ int main(int argc, char** argv) {
     o.logger->set_level(spdlog::level::trace);
   }
   trainer::inprocess::InProcessMatch m(std::move(o));
-  Fnv f;
+  ka::test::Fnv f;
   for (long t = 0; t < turns; ++t) {
     m.advance();
-    const std::uint64_t s = m.server().simulation().state_hash();
-    f.bytes(&s, sizeof s);
-    for (int i = 0; i < m.agent_count(); ++i) {
-      const auto& w = m.agent(i).world();
-      f.v(w.self().pos);
-      f.v(w.self().vel);
-      f.d(w.self().body_deg);
-      f.d(w.self().neck_deg);
-      f.d(w.self().pos_conf);
-      f.d(w.self().stamina);
-      f.v(w.ball().pos);
-      f.v(w.ball().vel);
-      f.d(w.ball().pos_conf);
-      f.d(w.ball().vel_conf);
-      for (auto side : {rcss::protocol::Side::kLeft, rcss::protocol::Side::kRight}) {
-        for (int u = 1; u <= 11; ++u) {
-          const auto& p = w.player(side, u);
-          f.v(p.pos);
-          f.v(p.vel);
-          f.d(p.conf);
-          f.d(p.body_deg);
-        }
-      }
-      const auto& st = m.agent(i).stats();
-      for (long v : {st.datagrams, st.decode_errors, st.server_errors, st.cycles_acted, st.episodes, st.episode_cycles,
-                     st.heard_fused})
-        f.bytes(&v, sizeof v);
-    }
+    ka::test::add_turn(f, m);
   }
   if (bytes) {
     const double c = static_cast<double>(m.cycles());

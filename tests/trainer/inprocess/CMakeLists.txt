@@ -6,5 +6,6 @@ ka_add_test(inprocess_test
     keepaway_env_test.cpp
     sarsa_learning_test.cpp
     typed_messages_golden_test.cpp
+    determinism_hash_test.cpp
   LIBS keepaway_inprocess)
 target_compile_definitions(inprocess_test PRIVATE KA_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
