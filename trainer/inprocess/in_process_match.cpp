@@ -115,10 +115,10 @@ class InProcessMatch::QueueOutbox final : public minisim::server::Outbox {
     ++pending_;
     return &q.items[q.size++];
   }
-  std::vector<Item> delivering_;
+  std::vector<Queue> queues_;
   bool typed_;
   bool keep_text_;
-  std::vector<Queue> queues_;
+  std::vector<Item> delivering_;
   std::size_t pending_ = 0;
 };
 
