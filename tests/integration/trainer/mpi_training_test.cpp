@@ -7,6 +7,7 @@
 
 #include <cctype>
 #include <chrono>
+#include <cstdlib>
 #include <filesystem>
 #include <thread>
 
@@ -46,6 +47,15 @@ std::size_t csv_lines(const fs::path& csv) {
 
 class MpiTraining : public ::testing::Test {
  protected:
+  /// Under the sanitizers: no leak check in the ranks. Open MPI unloads its components (mca_*.so) in MPI_Finalize,
+  /// so LeakSanitizer sees their lifetime tables as leaks of unknown modules that no suppression can name. Memory
+  /// errors are still caught there, and leaks in every test that runs the trainer without MPI.
+  static void SetUpTestSuite() {
+    const char* old = std::getenv("LSAN_OPTIONS");
+    const std::string options =
+        old != nullptr && *old != '\0' ? std::string(old) + ":detect_leaks=0" : "detect_leaks=0";
+    ::setenv("LSAN_OPTIONS", options.c_str(), 1);
+  }
   void SetUp() override {
     root_ = fs::temp_directory_path() / ("mpi_training_" + std::to_string(::getpid()) + "_" +
                                          ::testing::UnitTest::GetInstance()->current_test_info()->name());
