@@ -72,9 +72,8 @@ std::vector<EvalResult> MpiEvaluator::evaluate(std::span<const EvalRequest> requ
   const std::size_t batches = (requests.size() + per - 1) / per;
   const int ranks = static_cast<int>(shares_.size());
   std::vector<EvalResult> results(requests.size());
-  std::vector<int> in_hand(static_cast<std::size_t>(ranks), 0);
   std::vector<Clock::time_point> heard(static_cast<std::size_t>(ranks), Clock::now());
-  std::vector<std::vector<std::uint64_t>> held(static_cast<std::size_t>(ranks));  // batch ids per rank
+  std::vector<std::vector<std::uint64_t>> held(static_cast<std::size_t>(ranks));  // batch ids in each rank's hands
   std::size_t next = 0, finished = 0;
   Clock::duration dispatch{};
 
@@ -94,7 +93,6 @@ std::vector<EvalResult> MpiEvaluator::evaluate(std::span<const EvalRequest> requ
     if (it == ids.end())
       throw std::runtime_error("rank " + std::to_string(rank) + " answered a batch it was not given");
     ids.erase(it);
-    --in_hand[static_cast<std::size_t>(rank)];
     heard[static_cast<std::size_t>(rank)] = Clock::now();
     if (!r.error.empty()) throw EvaluationError("rank " + std::to_string(rank) + ": " + r.error);
     const auto part = span_of(r.id);
@@ -113,12 +111,11 @@ std::vector<EvalResult> MpiEvaluator::evaluate(std::span<const EvalRequest> requ
     const auto t0 = Clock::now();
     // Hand out: rank 0's threads and every worker hold at most `jobs` batches each.
     for (int rank = 0; rank < ranks && next < batches; ++rank) {
-      auto& n = in_hand[static_cast<std::size_t>(rank)];
-      while (n < options_.jobs && next < batches) {
+      auto& ids = held[static_cast<std::size_t>(rank)];
+      while (ids.size() < static_cast<std::size_t>(options_.jobs) && next < batches) {
         const std::uint64_t id = (call << 32) | next++;
-        if (n == 0) heard[static_cast<std::size_t>(rank)] = Clock::now();
-        ++n;
-        held[static_cast<std::size_t>(rank)].push_back(id);
+        if (ids.empty()) heard[static_cast<std::size_t>(rank)] = Clock::now();
+        ids.push_back(id);
         if (rank == 0) {
           Batch b;
           b.id = id;
@@ -144,22 +141,18 @@ std::vector<EvalResult> MpiEvaluator::evaluate(std::span<const EvalRequest> requ
       }
     }
     dispatch += Clock::now() - t0;
-    for (const BatchResult& r : pool_->take_done(std::chrono::microseconds(any || ranks == 1 ? 0 : 200))) {
-      accept(0, r);
-      any = true;
-    }
-    if (ranks == 1 && !any && finished < batches) {
-      for (const BatchResult& r : pool_->take_done(std::chrono::milliseconds(50))) accept(0, r);
-    }
+    // Rank 0's own threads; alone it just waits for them, otherwise it comes back soon to look for messages.
+    const auto wait = ranks == 1 ? std::chrono::microseconds(50000) : std::chrono::microseconds(any ? 0 : 200);
+    for (const BatchResult& r : pool_->take_done(wait)) accept(0, r);
     // A worker with work in hand that stays silent is stuck (or its node is): stop the whole job, naming it.
     for (int rank = 1; rank < ranks; ++rank) {
       const auto i = static_cast<std::size_t>(rank);
-      if (in_hand[i] > 0 && seconds(Clock::now() - heard[i]) > options_.timeout_s) {
+      if (!held[i].empty() && seconds(Clock::now() - heard[i]) > options_.timeout_s) {
         const RankInfo& w = session_->workers()[i - 1];
         const std::string what = fmt::format(
             "mpi: rank {} on {} (pid {}) has not answered for {:.0f} s with {} batch(es) in hand (--mpi-timeout); "
             "stopping every rank. The run's last finished generation is checkpointed: continue with --resume.",
-            rank, w.host, w.pid, options_.timeout_s, in_hand[i]);
+            rank, w.host, w.pid, options_.timeout_s, held[i].size());
         if (log_) {
           log_->error("{}", what);
           log_->flush();
