@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "keepaway_agent/belief_errors.hpp"
+#include "keepaway_agent/file_text.hpp"
 #include "rcss_client/protocol/game_log_reader.hpp"
 
 int main(int argc, char** argv) {
@@ -37,9 +38,11 @@ int main(int argc, char** argv) {
   log->set_level(spdlog::level::from_str(level));
   log->set_pattern("[%n] [%l] %v");
 
-  // Exit 2: a named input is missing or not what it should be; exit 1: the report could not be written.
+  // Exit 2: a named input or output is missing or not what it should be; exit 1: writing the report failed.
   keepaway::BeliefErrors errors(frame == "mirrored" ? keepaway::RightFrame::kMirrored : keepaway::RightFrame::kField);
   try {
+    if (!csv.empty()) keepaway::require_writable(csv, "--csv");
+    if (!samples.empty()) keepaway::require_writable(samples, "--samples");
     rcss::protocol::GameLogReader reader;
     rcss::protocol::GameLog truth;
     if (auto err = reader.read_file(game_log, truth))
@@ -73,7 +76,7 @@ int main(int argc, char** argv) {
       std::ofstream out(path);
       if (!out) throw std::runtime_error("cannot write '" + path + "'");
       fn(out);
-      if (!out) throw std::runtime_error("write to '" + path + "' failed");
+      if (!out.flush()) throw std::runtime_error("write to '" + path + "' failed");
     };
     write(csv, [&](std::ostream& o) { errors.write_csv(o); });
     write(samples, [&](std::ostream& o) { errors.write_samples_csv(o); });

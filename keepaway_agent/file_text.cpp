@@ -1,8 +1,11 @@
 // Whole-file text I/O: read, and write-then-rename.
 #include "keepaway_agent/file_text.hpp"
 
+#include <unistd.h>
+
 #include <fstream>
 #include <sstream>
+#include <stdexcept>
 
 #include "keepaway_agent/policy_file.hpp"
 
@@ -37,6 +40,19 @@ void write_file_atomically(const std::filesystem::path& path, std::string_view t
   if (ec) {
     std::filesystem::remove(tmp, ec);
     throw PolicyFileError(source, "cannot rename the temporary file into place");
+  }
+}
+
+void require_writable(const std::filesystem::path& path, const std::string& flag) {
+  namespace fs = std::filesystem;
+  const std::string where = flag + " " + path.string() + ": ";
+  if (path.empty()) throw std::invalid_argument(flag + ": empty path");
+  std::error_code ec;
+  const fs::path folder = fs::absolute(path, ec).parent_path();
+  if (ec || !fs::is_directory(folder, ec)) throw std::invalid_argument(where + "no folder " + folder.string());
+  if (fs::is_directory(path, ec)) throw std::invalid_argument(where + "is a folder");
+  if (fs::exists(path, ec) ? ::access(path.c_str(), W_OK) != 0 : ::access(folder.c_str(), W_OK) != 0) {
+    throw std::invalid_argument(where + "not writable");
   }
 }
 

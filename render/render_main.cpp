@@ -8,7 +8,9 @@
 #include <iostream>
 #include <optional>
 #include <string>
+#include <utility>
 
+#include "keepaway_agent/file_text.hpp"
 #include "render/field_painter.hpp"
 #include "render/gif_writer.hpp"
 #include "render/scene_builder.hpp"
@@ -64,6 +66,13 @@ int main(int argc, char** argv) {
   const int selections = (cycle ? 1 : 0) + (episode ? 1 : 0) + (longest ? 1 : 0) + (cycles.empty() ? 0 : 1);
   if (selections != 1) return usage_error("give exactly one of --cycle, --episode, --longest and --cycles");
   if (png.empty() && strip.empty() && gif.empty()) return usage_error("give an output: --png, --strip or --gif");
+  try {
+    for (const auto& [flag, path] : {std::pair{"--png", png}, {"--strip", strip}, {"--gif", gif}}) {
+      if (!path.empty()) keepaway::require_writable(path, flag);
+    }
+  } catch (const std::invalid_argument& e) {
+    return usage_error(e.what());
+  }
   if (cycle && (!strip.empty() || !gif.empty()))
     return usage_error("--cycle makes a --png; use --cycles A-B for a strip or GIF");
   if ((episode || longest) && kwy.empty()) return usage_error("--episode and --longest need the match's --kwy");

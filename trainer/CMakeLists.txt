@@ -13,6 +13,7 @@ add_library(trainer_core
   kwy_log.cpp
   match_seeds.cpp
   operators.cpp
+  cross_entropy.cpp
   parallel_requests.cpp
   policy_export.cpp
   population.cpp

@@ -31,6 +31,9 @@ void GaConfig::validate() const {
   require(convergence_limit >= 1, "convergence", convergence_limit, ">= 1");
   require(best_list_size >= 1 && best_list_size <= population, "best-list", best_list_size, "1..population");
   require(tournament >= 0 && tournament <= population, "tournament", tournament, "0 (roulette wheel) .. --population");
+  require(cem_elite == 0 || (cem_elite >= 2 && cem_elite <= population), "cem-elite", cem_elite,
+          "0 (the GA's breeding) or 2..--population");
+  require(std::isfinite(cem_sigma_floor) && cem_sigma_floor >= 0.0, "cem-sigma-floor", cem_sigma_floor, ">= 0");
   require(elite >= 0 && elite <= best_list_size && elite < population, "elite", elite,
           "0..best-list and below population");
   require(std::isfinite(init_sigma) && init_sigma > 0.0, "init-sigma", init_sigma, "> 0");
@@ -67,6 +70,8 @@ nlohmann::json to_json(const GaConfig& c) {
                         {"episodes-per-match", c.episodes_per_match},
                         {"roulette-window", c.roulette_window},
                         {"tournament", c.tournament},
+                        {"cem-elite", c.cem_elite},
+                        {"cem-sigma-floor", c.cem_sigma_floor},
                         {"gene-min", c.bounds.lo},
                         {"gene-max", c.bounds.hi},
                         {"keepers", c.layout.keepers},
@@ -118,6 +123,10 @@ GaConfig ga_config_from_json(const nlohmann::json& j, GaConfig c) {
         c.roulette_window = value.get<bool>();
       else if (key == "tournament")
         c.tournament = value.get<int>();
+      else if (key == "cem-elite")
+        c.cem_elite = value.get<int>();
+      else if (key == "cem-sigma-floor")
+        c.cem_sigma_floor = value.get<double>();
       else if (key == "gene-min")
         c.bounds.lo = value.get<double>();
       else if (key == "gene-max")

@@ -47,8 +47,13 @@ struct GaConfig {
   /// An extension: parents by tournaments of this many (0 = roulette wheel, the thesis). Roulette pressure shrinks
   /// when N_D's noise is as large as the fitness differences; a tournament's depends on ranks only (--tournament)
   int tournament = 0;
-  GeneBounds bounds{};    ///< every gene's interval (--gene-min, --gene-max)
-  GenomeLayout layout{};  ///< network shape (--keepers, --takers, --hidden, --biases)
+  /// An extension: cross-entropy breeding (0 = selection, crossover and mutation, the thesis). Each generation is
+  /// the previous one's `cem_elite` fittest fitted as one normal distribution per gene (mean, standard deviation
+  /// plus `cem_sigma_floor`): its mean is the first child, the rest are drawn from it (--cem-elite)
+  int cem_elite = 0;
+  double cem_sigma_floor = 0.05;  ///< gene units (--cem-sigma-floor)
+  GeneBounds bounds{};            ///< every gene's interval (--gene-min, --gene-max)
+  GenomeLayout layout{};          ///< network shape (--keepers, --takers, --hidden, --biases)
   bool operator==(const GaConfig&) const = default;
 
   /// Throws std::invalid_argument naming the flag, the value and the allowed range for the first bad field.

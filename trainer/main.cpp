@@ -135,6 +135,15 @@ int run_trainer(int argc, char** argv, trainer::mpi::MpiSession* mpi) {
                  "an extension: choose each parent as the fittest of this many drawn at random (0: roulette wheel, "
                  "the thesis)")
       ->capture_default_str();
+  app.add_option("--cem-elite", ga.cem_elite,
+                 "an extension: cross-entropy breeding; each generation is drawn from one normal distribution per gene "
+                 "fitted to the previous generation's N fittest (its mean is the first child; 0: selection, crossover "
+                 "and mutation, the thesis)")
+      ->capture_default_str();
+  app.add_option("--cem-sigma-floor", ga.cem_sigma_floor,
+                 "with --cem-elite: added to every fitted standard deviation, gene units, so the search keeps "
+                 "exploring")
+      ->capture_default_str();
   app.add_option("--gene-min", ga.bounds.lo, "lower bound of every gene")->capture_default_str();
   app.add_option("--gene-max", ga.bounds.hi, "upper bound of every gene")->capture_default_str();
   app.add_option("--keepers", ga.layout.keepers, "keepers (n)")->capture_default_str();
@@ -317,6 +326,7 @@ int run_trainer(int argc, char** argv, trainer::mpi::MpiSession* mpi) {
                                  " ranks but the evaluator is " + spec.evaluator.kind +
                                  ": ranks 1.. would idle (use --evaluator mpi)");
     }
+    trainer::registry::validate_settings(spec.evaluator);
     spec.evaluator_factory = trainer::registry::evaluator_factory(spec.ga.common_seeds, mpi);
     spec.plot_script = plot_script;
     spec.stop_after_generation = stop_after;

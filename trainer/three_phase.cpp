@@ -8,6 +8,7 @@
 
 #include <fmt/format.h>
 
+#include "trainer/cross_entropy.hpp"
 #include "trainer/operators.hpp"
 
 namespace trainer {
@@ -88,6 +89,18 @@ Population ThreePhaseGa::breed(const Population& parents, GaState& state, int ge
                    [](const Individual* x, const Individual* y) { return x->fitness > y->fitness; });
   elite.resize(std::min(elite.size(), static_cast<std::size_t>(config_.elite)));
   for (const Individual* e : elite) children.push_back(*e);
+  if (config_.cem_elite > 0) {
+    const GeneDistribution d = fit_elite(parents, config_.cem_elite, config_.cem_sigma_floor);
+    while (children.size() < size) {
+      Individual c;
+      c.genome = children.size() == elite.size() ? mean_genome(d, config_.bounds)
+                                                 : sample_genome(d, config_.bounds, state.streams.mutation);
+      c.born = generation;
+      c.id = state.next_id++;
+      children.push_back(std::move(c));
+    }
+    return children;
+  }
   while (children.size() < size) {
     auto select = [&] {
       return config_.tournament > 0 ? tournament_select(fitness, config_.tournament, state.streams.selection)

@@ -2,6 +2,7 @@
 ka_add_test(trainer_test
   SOURCES
     operators_test.cpp
+    cross_entropy_test.cpp
     final_benchmark_test.cpp
     best_list_test.cpp
     three_phase_test.cpp

@@ -21,6 +21,7 @@ TEST(GaConfig, ThesisDefaults) {
   EXPECT_EQ(c.best_list_size, 10);
   EXPECT_EQ(c.elite, 0);       // the thesis keeps no elite
   EXPECT_EQ(c.tournament, 0);  // ... and selects by roulette wheel
+  EXPECT_EQ(c.cem_elite, 0);   // ... and breeds by crossover and mutation
   EXPECT_EQ(c.layout.gene_count(), 117u);
   EXPECT_NO_THROW(c.validate());
 }
@@ -41,6 +42,9 @@ TEST(GaConfig, InvalidValuesNameTheFlag) {
       {[](GaConfig& c) { c.elite = -1; }, "--elite -1"},
       {[](GaConfig& c) { c.tournament = -1; }, "--tournament -1"},
       {[](GaConfig& c) { c.tournament = 51; }, "--tournament 51"},
+      {[](GaConfig& c) { c.cem_elite = 1; }, "--cem-elite 1"},
+      {[](GaConfig& c) { c.cem_elite = 51; }, "--cem-elite 51"},
+      {[](GaConfig& c) { c.cem_sigma_floor = -0.5; }, "--cem-sigma-floor -0.5"},
       {[](GaConfig& c) { c.bounds.hi = -2.0; }, "--gene-max -2"},
       {[](GaConfig& c) { c.layout.keepers = 1; }, "--keepers 1"},
       {[](GaConfig& c) { c.layout.takers = 0; }, "--takers 0"},
@@ -67,6 +71,8 @@ TEST(GaConfig, JsonRoundTripAndUnknownKeys) {
   c.layout.biases = true;
   c.elite = 2;
   c.tournament = 3;
+  c.cem_elite = 4;
+  c.cem_sigma_floor = 0.3;
   c.mutation_distribution = MutationDistribution::kCauchy;
   c.layout.shared = true;
   EXPECT_EQ(ga_config_from_json(to_json(c)), c);

@@ -5,6 +5,7 @@
 #include <fstream>
 #include <iostream>
 #include <sstream>
+#include <stdexcept>
 #include <thread>
 
 #include <spdlog/spdlog.h>
@@ -117,8 +118,9 @@ int main(int argc, char** argv) {
       const trainer::DurationStats s = trainer::duration_stats(d);
       std::printf("%-40s %8zu %8.2f %8.2f %8.2f\n", spec.c_str(), d.size(), s.mean_s, s.std_s, s.ci95_s);
       std::fflush(stdout);
-      for (std::size_t i = 0; i < d.size() && csv_out; ++i) csv_out << spec << ',' << i + 1 << ',' << d[i] << '\n';
+      for (std::size_t i = 0; i < d.size() && !csv.empty(); ++i) csv_out << spec << ',' << i + 1 << ',' << d[i] << '\n';
     }
+    if (!csv.empty() && !csv_out.flush()) throw std::runtime_error("--csv: write error on " + csv);
   } catch (const std::exception& e) {
     std::cerr << "evaluate_policy: " << e.what() << "\n";
     return 1;

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "keepaway_agent/file_text.hpp"
 #include "keepaway_agent/sarsa_policy.hpp"
 #include "trainer/classic_setup.hpp"
 #include "trainer/inprocess/in_process_match.hpp"
@@ -18,6 +19,7 @@ constexpr int kBatchEpisodes = 100;
 
 void validate(const SarsaLearning& l) {
   if (l.weights.empty()) throw std::invalid_argument("the weight file is not named");
+  keepaway::require_writable(l.weights, "--weights");
   if (!(l.hours > 0.0) || !std::isfinite(l.hours) || l.hours > 10000.0) {
     throw std::invalid_argument("hours must be in (0, 10000], got " + std::to_string(l.hours));
   }

@@ -1,12 +1,15 @@
 // The trainer's evaluators, built in one place.
 #include "trainer/registry/evaluator_registry.hpp"
 
+#include <algorithm>
 #include <iostream>
+#include <stdexcept>
 
 #include <spdlog/sinks/stdout_color_sinks.h>
 
 #include "trainer/ga_config.hpp"
 #include "trainer/inprocess/in_process_evaluator.hpp"
+#include "trainer/inprocess/match_setup.hpp"
 #include "trainer/mpi/mpi_evaluator.hpp"
 
 namespace trainer::registry {
@@ -14,6 +17,30 @@ namespace trainer::registry {
 const std::vector<std::string>& evaluator_kinds() {
   static const std::vector<std::string> kinds{"inprocess", "mpi", "process", "fake"};
   return kinds;
+}
+
+void validate_settings(const EvaluatorSettings& s) {
+  const auto& kinds = evaluator_kinds();
+  if (std::find(kinds.begin(), kinds.end(), s.kind) == kinds.end()) {
+    throw std::invalid_argument("--evaluator " + s.kind + " is not one of inprocess, mpi, process, fake");
+  }
+  if (s.process.minisim_flags || s.kind == "inprocess" || s.kind == "mpi") {
+    inprocess::MatchSetup probe;
+    probe.server_args = s.process.server_args;
+    try {
+      (void)inprocess::build_match_params(probe);
+    } catch (const std::exception& e) {
+      throw std::invalid_argument(std::string("--server-arg: ") + e.what());
+    }
+    return;
+  }
+  for (const std::string& t : s.process.server_args) {
+    const auto colons = t.find("::");
+    const auto eq = t.find('=');
+    if (colons == std::string::npos || colons == 0 || eq == std::string::npos || eq < colons + 3) {
+      throw std::invalid_argument("--server-arg " + t + " is not of the form server::NAME=VALUE");
+    }
+  }
 }
 
 namespace {

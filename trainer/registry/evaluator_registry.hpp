@@ -18,6 +18,11 @@ namespace trainer::registry {
 /// The kinds --evaluator accepts, in the order help texts list them.
 const std::vector<std::string>& evaluator_kinds();
 
+/// Checks `settings` before anything is made: a known kind, and --server-arg tokens minisim knows (every server
+/// but a real rcssserver is minisim's parameter table; for rcssserver each token must read NAME::PARAM=VALUE).
+/// Throws std::invalid_argument naming the flag and the bad value.
+void validate_settings(const EvaluatorSettings& settings);
+
 /// Builds the evaluator `settings.kind` names; `paired_episodes` (--common-seeds) for in-process matches; `session`
 /// (may be null: this process alone) for "mpi". Throws std::invalid_argument on an unknown kind or bad options.
 std::unique_ptr<Evaluator> make_any_evaluator(const EvaluatorSettings& settings, const GenomeLayout& layout,

@@ -52,11 +52,16 @@ TEST(BeliefErrorsCli, WrongCommandLinesAndBadInputsExitTwo) {
   }
 }
 
-TEST(BeliefErrorsCli, AReportThatCannotBeWrittenExitsOne) {
-  const CliRun r = belief_errors({"--game-log", (kData / "offset80.rcg").string(), "--csv", "/nonexistent_dir/x.csv",
-                                  (kData / "offset80_keeper1_beliefs.txt").string()});
-  EXPECT_EQ(r.status, 1) << r.output;
-  EXPECT_NE(r.output.find("cannot write"), std::string::npos) << r.output;
+TEST(BeliefErrorsCli, AnOutputPathThatCannotBeWrittenExitsTwoAWriteThatFailsOne) {
+  const std::string log = (kData / "offset80.rcg").string();
+  const std::string beliefs = (kData / "offset80_keeper1_beliefs.txt").string();
+  const CliRun bad = belief_errors({"--game-log", log, "--csv", "/nonexistent_dir/x.csv", beliefs});
+  EXPECT_EQ(bad.status, 2) << bad.output;
+  EXPECT_NE(bad.output.find("--csv /nonexistent_dir/x.csv: no folder"), std::string::npos) << bad.output;
+  EXPECT_EQ(bad.output.find("self"), std::string::npos) << "nothing is reported before the check: " << bad.output;
+  const CliRun full = belief_errors({"--game-log", log, "--csv", "/dev/full", beliefs});
+  EXPECT_EQ(full.status, 1) << full.output;
+  EXPECT_NE(full.output.find("write to '/dev/full' failed"), std::string::npos) << full.output;
 }
 
 }  // namespace

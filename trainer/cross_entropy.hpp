@@ -1,0 +1,29 @@
+// Cross-entropy breeding (an extension): a diagonal Gaussian fitted to a generation's fittest, sampled for the next.
+#pragma once
+
+#include <random>
+#include <vector>
+
+#include "trainer/genome.hpp"
+#include "trainer/population.hpp"
+
+namespace trainer {
+
+/// Independent normal distribution per gene.
+struct GeneDistribution {
+  std::vector<double> mean;
+  std::vector<double> sigma;
+};
+
+/// Mean and standard deviation, per gene, of the `elite` fittest of `pop` (ranked as rank_by_fitness), each sigma
+/// raised by `sigma_floor` so the search keeps exploring when the elite agree. Throws std::invalid_argument when
+/// `elite` is not in 1..pop.size(), the genomes differ in length or `sigma_floor` is negative.
+GeneDistribution fit_elite(const Population& pop, int elite, double sigma_floor);
+
+/// A genome drawn from `d`, every gene clamped to `bounds`.
+Genome sample_genome(const GeneDistribution& d, const GeneBounds& bounds, std::mt19937_64& rng);
+
+/// The distribution's mean as a genome, clamped to `bounds`.
+Genome mean_genome(const GeneDistribution& d, const GeneBounds& bounds);
+
+}  // namespace trainer
