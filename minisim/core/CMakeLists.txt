@@ -12,6 +12,7 @@ add_library(minisim_core
   fast_angle.cpp
   vision.cpp
   referee.cpp
+  keepaway_referee.cpp
   episode_log.cpp
   state_hash.cpp
   show_state.cpp

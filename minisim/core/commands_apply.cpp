@@ -159,7 +159,7 @@ void Simulation::change_play_mode(PlayMode mode, StepEvents* events) {
   state_.play_mode = mode;
   if (events) events->play_mode_change = mode;
   if (params_.server.keepaway && mode == PlayMode::kPlayOn && !state_.keepaway.counted) {
-    keepaway_count();
+    keepaway_.count(state_);
     keepaway_reset();
     if (events) events->keepaway_reset = true;
   }

@@ -21,12 +21,37 @@ Simulation::Simulation(const MatchParams& params, std::uint64_t seed, std::share
     : params_(params),
       logger_(std::move(logger)),
       streams_(seed),
+      keepaway_(params, logger_),
       quant_(params.server.quantize_step),
       quant_l_(params.server.quantize_step_l) {
   if (params_.types.empty()) throw std::invalid_argument("MatchParams has no player types (use MatchParams::build)");
 }
 
 Simulation::~Simulation() = default;
+
+SimulationSnapshot Simulation::snapshot() const {
+  return SimulationSnapshot{state_, streams_, says_, heard_, trainer_heard_, episodes_ended_};
+}
+
+void Simulation::restore(const SimulationSnapshot& s) {
+  if (s.state.players.size() != state_.players.size() || s.heard.size() != heard_.size()) {
+    throw std::invalid_argument("restore: the snapshot has " + std::to_string(s.state.players.size()) +
+                                " players, this match " + std::to_string(state_.players.size()));
+  }
+  for (std::size_t i = 0; i < state_.players.size(); ++i) {
+    const PlayerState& a = s.state.players[i];
+    const PlayerState& b = state_.players[i];
+    if (a.side != b.side || a.unum != b.unum) {
+      throw std::invalid_argument("restore: player " + std::to_string(i) + " of the snapshot is another player");
+    }
+  }
+  state_ = s.state;
+  streams_ = s.streams;
+  says_ = s.says;
+  heard_ = s.heard;
+  trainer_heard_ = s.trainer_heard;
+  episodes_ended_ = s.episodes_ended;
+}
 
 PlayerId Simulation::add_player(Side side, std::string_view team, int unum, bool goalie, int type) {
   if (side != Side::kLeft && side != Side::kRight)

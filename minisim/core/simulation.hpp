@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "minisim/core/commands.hpp"
+#include "minisim/core/keepaway_referee.hpp"
 #include "minisim/core/match_params.hpp"
 #include "minisim/core/quantize.hpp"
 #include "minisim/core/sensors.hpp"
@@ -28,13 +29,6 @@ class EpisodeLog;
 struct PlayerCommands {
   PlayerId player = 0;
   std::vector<PlayerCommand> commands;
-};
-
-/// An ended keepaway episode: `episode start end duration reason` as the .kwy line gives it.
-struct EpisodeEnd {
-  int episode = 0;
-  int start = 0, end = 0;  ///< cycles
-  char reason = 'o';       ///< 'o' out of the region, 't' taken away
 };
 
 /// What happened in a step.
@@ -56,6 +50,26 @@ struct RandomStreams {
   std::mt19937_64 types;    ///< spare stream for player-type draws made by the core
   /// Derives the four streams from one seed with SplitMix64.
   explicit RandomStreams(std::uint64_t seed);
+  bool operator==(const RandomStreams&) const = default;
+};
+
+/// A say made this cycle, delivered (heard) at the end of the step.
+struct PendingSay {
+  PlayerId speaker = 0;
+  std::string message;
+  bool operator==(const PendingSay&) const = default;
+};
+
+/// Everything of a match that the next step depends on beyond its parameters and joined teams: the state, the
+/// random streams, the says not yet delivered, what everyone has heard and the episodes ended. restore() of a
+/// snapshot then gives the same steps, sensations and events as the match it was taken from.
+struct SimulationSnapshot {
+  WorldState state;
+  RandomStreams streams{0};
+  std::vector<PendingSay> says;
+  std::vector<std::vector<AuralSensation>> heard;  ///< per player
+  std::vector<AuralSensation> trainer_heard;
+  int episodes_ended = 0;
 };
 
 /// The simulated match. Holds MatchParams by reference (it must outlive the Simulation).
@@ -105,8 +119,13 @@ class Simulation {
 
   /// The state (copyable value).
   const WorldState& state() const { return state_; }
-  /// Replaces the state (restore a snapshot; players must match the joined teams).
+  /// Replaces the state alone (tests that place objects; players must match the joined teams).
   void set_state(const WorldState& state) { state_ = state; }
+  /// The complete snapshot of the match now.
+  SimulationSnapshot snapshot() const;
+  /// Restores a snapshot of this match (the same players joined); throws std::invalid_argument when its players
+  /// are not this match's.
+  void restore(const SimulationSnapshot& snapshot);
   const MatchParams& params() const { return params_; }
   /// A 64-bit FNV-1a hash of every field of the state (doubles by bit pattern), for determinism tests.
   std::uint64_t state_hash() const;
@@ -114,7 +133,7 @@ class Simulation {
   RandomStreams& streams() { return streams_; }
 
   /// Sets the keepaway episode log (the header is written when keepers and takers are counted). May be null.
-  void set_episode_log(std::shared_ptr<EpisodeLog> log) { episode_log_ = std::move(log); }
+  void set_episode_log(std::shared_ptr<EpisodeLog> log) { keepaway_.set_episode_log(std::move(log)); }
   /// Number of keepaway episodes ended so far.
   int episodes_ended() const { return episodes_ended_; }
   /// Paired episodes (an extension for training): with a base seed, every keepaway reset first reseeds all random
@@ -130,7 +149,6 @@ class Simulation {
   void referee_step(StepEvents& events);
   void keepaway_step(StepEvents& events);
   void keepaway_reset();
-  void keepaway_count();
   void update_vision();
   void clear_heard();
   void move_objects();
@@ -144,14 +162,10 @@ class Simulation {
   WorldState state_;
   std::string team_left_, team_right_;
   std::vector<std::uint8_t> order_;  ///< player ids in command order
-  struct PendingSay {
-    PlayerId speaker;
-    std::string message;
-  };
   std::vector<PendingSay> says_;
   std::vector<std::vector<AuralSensation>> heard_;  ///< per player, this cycle
   std::vector<AuralSensation> trainer_heard_;
-  std::shared_ptr<EpisodeLog> episode_log_;
+  KeepawayReferee keepaway_;
   QuantTable quant_;    ///< quantize_step (ball, players)
   QuantTable quant_l_;  ///< quantize_step_l (flags, goals, lines)
   int episodes_ended_ = 0;

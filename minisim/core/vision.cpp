@@ -1,6 +1,7 @@
 // Visual sensation as rcssserver 15's VisualSenderPlayer (v7+): view cone, visible_distance, far rules, quantisation.
 #include <cmath>
 #include <numbers>
+#include <string_view>
 
 #include "minisim/core/fast_angle.hpp"
 #include "minisim/core/simulation.hpp"
@@ -48,35 +49,45 @@ inline void calc_change(Vec2 obj_vel, Vec2 rel, const PlayerState& self, double 
   dist_chg = qdist * (std::rint(radial * inv * 50.0) * 0.02);
 }
 
-}  // namespace
+/// What one player's look needs: its view cone, visible_distance and the exact-or-fast direction of a relative
+/// position (the parts of a see share it).
+struct Viewer {
+  const PlayerState& self;
+  bool high;
+  double half;       ///< half the view width, deg
+  double vis2;       ///< visible_distance squared
+  double head;       ///< body + neck, deg
+  bool all_in_cone;  ///< a 360-degree (or wider) view
+  double cos_half;   ///< cos(half), less a margin
+  double ch, sh;     ///< cos and sin of head
+  double unum_span;  ///< 1 / (UNUM_TOOFAR_LENGTH - UNUM_FAR_LENGTH)
+  double team_span;  ///< 1 / (TEAM_TOOFAR_LENGTH - TEAM_FAR_LENGTH)
 
-void Simulation::visual_sensation(PlayerId id, VisualSensation& out) {
-  out.clear();
-  const ServerParams& sp = params_.server;
-  const PlayerState& self = state_.players[id];
-  auto& rng = streams_.sensor;
-  out.time = state_.time;
-  const bool high = self.view_quality == ViewQuality::kHigh;
-  out.high_quality = high;
-  double view = sp.visible_angle;
-  if (self.view_width == ViewWidth::kNarrow)
-    view *= 0.5;
-  else if (self.view_width == ViewWidth::kWide)
-    view *= 2.0;
-  const double half = view * 0.5;
-  const double vis2 = sp.visible_distance * sp.visible_distance;
-  const double head = self.body_deg + self.neck_deg;
-  // Objects clearly outside the cone (by the cosine, with a margin) skip the atan2 unless they are close.
-  const bool all_in_cone = half >= 180.0;
-  const double cos_half = std::cos(half / kDegPerRad) - 1e-9;
-  const double ch = std::cos(head / kDegPerRad), sh = std::sin(head / kDegPerRad);
-  auto clearly_outside = [&](Vec2 rel, double d2) {
+  Viewer(const PlayerState& p, const ServerParams& sp)
+      : self(p),
+        high(p.view_quality == ViewQuality::kHigh),
+        half(0.5 * sp.visible_angle *
+             (p.view_width == ViewWidth::kNarrow ? 0.5
+              : p.view_width == ViewWidth::kWide ? 2.0
+                                                 : 1.0)),
+        vis2(sp.visible_distance * sp.visible_distance),
+        head(p.body_deg + p.neck_deg),
+        all_in_cone(half >= 180.0),
+        cos_half(std::cos(half / kDegPerRad) - 1e-9),
+        ch(std::cos(head / kDegPerRad)),
+        sh(std::sin(head / kDegPerRad)),
+        unum_span(1.0 / (kUnumTooFarLength - kUnumFarLength)),
+        team_span(1.0 / (kTeamTooFarLength - kTeamFarLength)) {}
+
+  /// Clearly outside the cone (by the cosine, with a margin): such objects skip the atan2 unless they are close.
+  bool clearly_outside(Vec2 rel, double d2) const {
     if (all_in_cone || d2 == 0.0) return false;
     return (rel.x * ch + rel.y * sh) < cos_half * std::sqrt(d2);
-  };
-  // The exact direction is wrap180(atan2 * 180/pi - head); the fast atan2 gives the same rounded degree and cone test
-  // unless it lands within its error bound of a rounding or cone boundary, where the exact form is computed.
-  auto rel_dir = [&](Vec2 rel) {
+  }
+
+  /// wrap180(atan2 * 180/pi - head); the fast atan2 gives the same rounded degree and cone test unless it lands
+  /// within its error bound of a rounding or cone boundary, where the exact form is computed.
+  double rel_dir(Vec2 rel) const {
     const double fast = wrap180(fast_atan2_deg(rel.y, rel.x) - head);
     const double a = std::fabs(fast);
     const double frac = a - std::floor(a);
@@ -85,170 +96,182 @@ void Simulation::visual_sensation(PlayerId id, VisualSensation& out) {
       return fast;
     const double abs_dir = (rel.x == 0.0 && rel.y == 0.0) ? 0.0 : std::atan2(rel.y, rel.x) * kDegPerRad;
     return wrap180(abs_dir - head);
-  };
-  // The far rules' probabilities (q - far) / (too_far - far), as products with the reciprocal span.
-  const double unum_span = 1.0 / (kUnumTooFarLength - kUnumFarLength);
-  const double team_span = 1.0 / (kTeamTooFarLength - kTeamFarLength);
+  }
+};
 
-  // Flags and goals.
+/// Flags and goals.
+void see_landmarks(const Viewer& w, const QuantTable& quant_l, std::mt19937_64& rng, VisualSensation& out) {
   const auto marks = rcss::protocol::landmarks();
   for (std::size_t i = 0; i < marks.size(); ++i) {
-    const Vec2 rel = marks[i].pos - self.pos;
+    const Vec2 rel = marks[i].pos - w.self.pos;
     const double d2 = rel.norm2();
-    const bool outside = clearly_outside(rel, d2);
-    if (outside && d2 > vis2) continue;
-    const double ang = rel_dir(rel);
-    if (!outside && std::fabs(ang) < half) {
+    const bool outside = w.clearly_outside(rel, d2);
+    if (outside && d2 > w.vis2) continue;
+    const double ang = w.rel_dir(rel);
+    if (!outside && std::fabs(ang) < w.half) {
       VisualLandmark& v = out.landmarks.emplace_back();
       v.id = static_cast<LandmarkId>(i);
       v.dir_deg = std::rint(ang);
-      if (high) {
+      if (w.high) {
         const double d = std::sqrt(d2);
-        v.dist = quant_l_(d);
-        if (!decide((v.dist - kUnumFarLength) * unum_span, rng)) {
+        v.dist = quant_l(d);
+        if (!decide((v.dist - kUnumFarLength) * w.unum_span, rng)) {
           double dc = 0, ac = 0;
-          calc_change({}, rel, self, d, v.dist, dc, ac);
+          calc_change({}, rel, w.self, d, v.dist, dc, ac);
           v.dist_chg = dc;
           v.dir_chg_deg = ac;
         }
       }
-    } else if (d2 <= vis2) {
+    } else if (d2 <= w.vis2) {
       VisualLandmark& v = out.landmarks.emplace_back();
       v.id = static_cast<LandmarkId>(i);
       v.dir_deg = std::rint(ang);
       v.behind = true;
-      if (high) v.dist = quant_l_(std::sqrt(d2));
+      if (w.high) v.dist = quant_l(std::sqrt(d2));
     }
   }
+}
 
-  // Ball.
-  {
-    const BallState& ball = state_.ball;
-    const Vec2 rel = ball.pos - self.pos;
-    const double d2 = rel.norm2();
-    const bool outside = clearly_outside(rel, d2);
-    if (!outside || d2 <= vis2) {
-      const double ang = rel_dir(rel);
-      if (!outside && std::fabs(ang) < half) {
-        VisualBall& v = out.ball.emplace();
-        v.dir_deg = std::rint(ang);
-        if (high) {
-          const double d = std::sqrt(d2);
-          v.dist = quant_(d);
-          if (!decide((v.dist - kUnumFarLength) * unum_span, rng)) {
-            double dc = 0, ac = 0;
-            calc_change(ball.vel, rel, self, d, v.dist, dc, ac);
-            v.dist_chg = dc;
-            v.dir_chg_deg = ac;
-          }
-        }
-      } else if (d2 <= vis2) {
-        VisualBall& v = out.ball.emplace();
-        v.dir_deg = std::rint(ang);
-        v.behind = true;
-        if (high) v.dist = quant_(std::sqrt(d2));
-      }
-    }
-  }
-
-  // Players, in rcssserver's order (left then right by number).
-  for (std::uint8_t oid : order_) {
-    if (oid == id) continue;
-    const PlayerState& p = state_.players[oid];
-    if (!p.enabled) continue;
-    const Vec2 rel = p.pos - self.pos;
-    const double d2 = rel.norm2();
-    const bool outside = clearly_outside(rel, d2);
-    if (outside && d2 > vis2) continue;
-    const double ang = rel_dir(rel);
-    if (!outside && std::fabs(ang) < half) {
-      VisualPlayer& v = out.players.emplace_back();
-      v.side = p.side;
-      v.dir_deg = std::rint(ang);
+/// The ball.
+void see_ball(const Viewer& w, const BallState& ball, const QuantTable& quant, std::mt19937_64& rng,
+              VisualSensation& out) {
+  const Vec2 rel = ball.pos - w.self.pos;
+  const double d2 = rel.norm2();
+  const bool outside = w.clearly_outside(rel, d2);
+  if (outside && d2 > w.vis2) return;
+  const double ang = w.rel_dir(rel);
+  if (!outside && std::fabs(ang) < w.half) {
+    VisualBall& v = out.ball.emplace();
+    v.dir_deg = std::rint(ang);
+    if (w.high) {
       const double d = std::sqrt(d2);
-      const double qd = quant_(d);
-      if (high) v.dist = qd;
-      if (decide((qd - kTeamFarLength) * team_span, rng)) {
-        // (p): neither team nor number
-      } else if (decide((qd - kUnumFarLength) * unum_span, rng)) {
-        v.team = team_name(p.side);
-      } else {
-        v.team = team_name(p.side);
-        v.unum = p.unum;
-        v.goalie = p.goalie;
-        if (high) {
-          double dc = 0, ac = 0;
-          calc_change(p.vel, rel, self, d, qd, dc, ac);
-          v.dist_chg = dc;
-          v.dir_chg_deg = ac;
-          v.body_dir_deg = std::rint(wrap180(p.body_deg - head));
-          v.head_dir_deg = std::rint(wrap180(p.body_deg + p.neck_deg - head));
-        }
-        if (p.pointing && p.arm_expires_at > state_.time) {
-          const double dir = (p.point_target - p.pos).dir_deg() - head;
-          double sigma = std::pow(d / kTeamTooFarLength, 4);
-          const double min_noise = 2.5 / kDegPerRad * 0.5;
-          sigma = sigma * (std::numbers::pi - min_noise) + min_noise;
-          std::normal_distribution<double> noise(0.0, sigma * kDegPerRad);
-          v.point_dir_deg = std::rint(rcss::protocol::normalize_deg(dir + noise(rng)));
-        }
-        v.tackling = p.tackle_until > state_.time;
-        v.kicking = p.kicked;
+      v.dist = quant(d);
+      if (!decide((v.dist - kUnumFarLength) * w.unum_span, rng)) {
+        double dc = 0, ac = 0;
+        calc_change(ball.vel, rel, w.self, d, v.dist, dc, ac);
+        v.dist_chg = dc;
+        v.dir_chg_deg = ac;
       }
-    } else if (d2 <= vis2) {
-      VisualPlayer& v = out.players.emplace_back();
-      v.side = p.side;
-      v.dir_deg = std::rint(ang);
-      v.behind = true;
-      if (high) v.dist = quant_(std::sqrt(d2));
     }
+  } else if (d2 <= w.vis2) {
+    VisualBall& v = out.ball.emplace();
+    v.dir_deg = std::rint(ang);
+    v.behind = true;
+    if (w.high) v.dist = quant(std::sqrt(d2));
   }
+}
 
-  // Lines: the one the line of sight crosses (two near a corner when outside the pitch).
+/// One other player (called in rcssserver's order: left then right by number); `team` is its side's name.
+void see_player(const Viewer& w, const PlayerState& p, std::string_view team, int time, const QuantTable& quant,
+                std::mt19937_64& rng, VisualSensation& out) {
+  const Vec2 rel = p.pos - w.self.pos;
+  const double d2 = rel.norm2();
+  const bool outside = w.clearly_outside(rel, d2);
+  if (outside && d2 > w.vis2) return;
+  const double ang = w.rel_dir(rel);
+  if (outside || std::fabs(ang) >= w.half) {
+    if (d2 > w.vis2) return;
+    VisualPlayer& v = out.players.emplace_back();
+    v.side = p.side;
+    v.dir_deg = std::rint(ang);
+    v.behind = true;
+    if (w.high) v.dist = quant(std::sqrt(d2));
+    return;
+  }
+  VisualPlayer& v = out.players.emplace_back();
+  v.side = p.side;
+  v.dir_deg = std::rint(ang);
+  const double d = std::sqrt(d2);
+  const double qd = quant(d);
+  if (w.high) v.dist = qd;
+  if (decide((qd - kTeamFarLength) * w.team_span, rng)) return;  // (p): neither team nor number
+  v.team = team;
+  if (decide((qd - kUnumFarLength) * w.unum_span, rng)) return;  // team only
+  v.unum = p.unum;
+  v.goalie = p.goalie;
+  if (w.high) {
+    double dc = 0, ac = 0;
+    calc_change(p.vel, rel, w.self, d, qd, dc, ac);
+    v.dist_chg = dc;
+    v.dir_chg_deg = ac;
+    v.body_dir_deg = std::rint(wrap180(p.body_deg - w.head));
+    v.head_dir_deg = std::rint(wrap180(p.body_deg + p.neck_deg - w.head));
+  }
+  if (p.pointing && p.arm_expires_at > time) {
+    const double dir = (p.point_target - p.pos).dir_deg() - w.head;
+    double sigma = std::pow(d / kTeamTooFarLength, 4);
+    const double min_noise = 2.5 / kDegPerRad * 0.5;
+    sigma = sigma * (std::numbers::pi - min_noise) + min_noise;
+    std::normal_distribution<double> noise(0.0, sigma * kDegPerRad);
+    v.point_dir_deg = std::rint(rcss::protocol::normalize_deg(dir + noise(rng)));
+  }
+  v.tackling = p.tackle_until > time;
+  v.kicking = p.kicked;
+}
+
+/// Lines: the one the line of sight crosses (two near a corner when outside the pitch).
+void see_lines(const Viewer& w, const QuantTable& quant_l, VisualSensation& out) {
+  const Vec2 pos = w.self.pos;
   const auto lines = rcss::protocol::field_lines();
   const double hl = rcss::protocol::kPitchLength * 0.5, hw = rcss::protocol::kPitchWidth * 0.5;
-  const bool inside = std::fabs(self.pos.x) < hl && std::fabs(self.pos.y) < hw;
+  const bool inside = std::fabs(pos.x) < hl && std::fabs(pos.y) < hw;
   const int max_lines = inside ? 1 : 2;
   int count = 0;
-  const double head_rad = head * std::numbers::pi / 180.0;
+  const double head_rad = w.head * std::numbers::pi / 180.0;
   for (std::size_t i = 0; i < lines.size() && count < max_lines; ++i) {
     double normal = 0.0, to_line = 0.0, start = 0.0, stop = 0.0;
     bool vert = false;
     switch (i) {
       case 0:  // l l
-        normal = self.pos.x < -hl ? 0.0 : std::numbers::pi;
-        to_line = -hl - self.pos.x;
+        normal = pos.x < -hl ? 0.0 : std::numbers::pi;
+        to_line = -hl - pos.x;
         start = -hw, stop = hw, vert = true;
         break;
       case 1:  // l r
-        normal = self.pos.x > hl ? std::numbers::pi : 0.0;
-        to_line = hl - self.pos.x;
+        normal = pos.x > hl ? std::numbers::pi : 0.0;
+        to_line = hl - pos.x;
         start = -hw, stop = hw, vert = true;
         break;
       case 2:  // l t
-        normal = self.pos.y < -hw ? std::numbers::pi * 0.5 : -std::numbers::pi * 0.5;
-        to_line = -hw - self.pos.y;
+        normal = pos.y < -hw ? std::numbers::pi * 0.5 : -std::numbers::pi * 0.5;
+        to_line = -hw - pos.y;
         start = -hl, stop = hl, vert = false;
         break;
       default:  // l b
-        normal = self.pos.y > hw ? -std::numbers::pi * 0.5 : std::numbers::pi * 0.5;
-        to_line = hw - self.pos.y;
+        normal = pos.y > hw ? -std::numbers::pi * 0.5 : std::numbers::pi * 0.5;
+        to_line = hw - pos.y;
         start = -hl, stop = hl, vert = false;
         break;
     }
     double sight = std::remainder(normal - head_rad, 2.0 * std::numbers::pi);
     if (std::fabs(sight) >= std::numbers::pi * 0.5) continue;
     double intersect = to_line * std::tan(sight);
-    intersect = vert ? self.pos.y - intersect : intersect + self.pos.x;
+    intersect = vert ? pos.y - intersect : intersect + pos.x;
     if (intersect < start || intersect > stop) continue;
     VisualLine l;
     l.which = static_cast<std::uint8_t>(i);
     const double deg = sight * 180.0 / std::numbers::pi;
     l.dir_deg = std::rint(deg < 0.0 ? 90.0 + deg : deg - 90.0);
-    if (high) l.dist = quant_l_(std::fabs(to_line / std::cos(sight)));
+    if (w.high) l.dist = quant_l(std::fabs(to_line / std::cos(sight)));
     out.lines.push_back(l);
     ++count;
   }
+}
+
+}  // namespace
+
+void Simulation::visual_sensation(PlayerId id, VisualSensation& out) {
+  out.clear();
+  const Viewer w(state_.players[id], params_.server);
+  out.time = state_.time;
+  out.high_quality = w.high;
+  see_landmarks(w, quant_l_, streams_.sensor, out);
+  see_ball(w, state_.ball, quant_, streams_.sensor, out);
+  for (std::uint8_t oid : order_) {
+    if (oid == id || !state_.players[oid].enabled) continue;
+    see_player(w, state_.players[oid], team_name(state_.players[oid].side), state_.time, quant_, streams_.sensor, out);
+  }
+  see_lines(w, quant_l_, out);
 }
 
 }  // namespace minisim

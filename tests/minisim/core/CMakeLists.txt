@@ -7,6 +7,7 @@ ka_add_test(minisim_core_tests
     referee_test.cpp
     params_test.cpp
     determinism_test.cpp
+    snapshot_test.cpp
     ground_truth_test.cpp
   LIBS minisim_core)
 
