@@ -328,7 +328,7 @@ int run_trainer(int argc, char** argv, trainer::mpi::MpiSession* mpi) {
     }
     trainer::registry::validate_settings(spec.evaluator);
     spec.evaluator_factory = trainer::registry::evaluator_factory(spec.ga.common_seeds, mpi);
-    spec.plot_script = plot_script;
+    spec.plot_script = plot_script.find('/') == std::string::npos ? fs::path(plot_script) : fs::absolute(plot_script);
     spec.stop_after_generation = stop_after;
 
     fs::create_directories(spec.dir);

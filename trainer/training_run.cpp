@@ -141,9 +141,10 @@ void TrainingRun::finish_(const GaState& state) {
              (spec_.dir / RunFiles::kBestPolicy).string());
   if (!spec_.plot_script.empty()) {
     try {
-      ChildProcess plot({spec_.plot_script.string(), (spec_.dir / RunFiles::kGenerations).string(),
-                         (spec_.dir / RunFiles::kLearningCurve).string()},
-                        spec_.dir, spec_.dir / "plot.log");
+      // The script runs in the run folder, so it gets the files' names (a relative --out stays right).
+      ChildProcess plot(
+          {spec_.plot_script.string(), std::string(RunFiles::kGenerations), std::string(RunFiles::kLearningCurve)},
+          spec_.dir, spec_.dir / "plot.log");
       while (!plot.poll()) std::this_thread::sleep_for(std::chrono::milliseconds(20));
       const ExitInfo e = plot.stop();
       if (!e.success())

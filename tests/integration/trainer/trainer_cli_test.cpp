@@ -206,6 +206,16 @@ TEST_F(TrainerCli, EndToEndWithAFakeServer) {
   EXPECT_NE(output("again").find("--resume"), std::string::npos);
 }
 
+TEST_F(TrainerCli, LearningCurveOfARunNamedByARelativePath) {
+  if (std::system("command -v gnuplot > /dev/null 2>&1") != 0) GTEST_SKIP() << "no gnuplot for the plot script";
+  ASSERT_EQ(run({"--out", "relative_run", "--evaluator", "fake", "--population", "4", "--generations", "1", "--nb", "1",
+                 "--nd", "1", "--na", "1", "--best-list", "2", "--plot-script", KA_PLOT_SCRIPT}),
+            0)
+      << output();
+  EXPECT_EQ(output().find("plot_learning_curve failed"), std::string::npos) << output();
+  EXPECT_TRUE(fs::exists(root_ / "relative_run" / "learning_curve.png")) << output();
+}
+
 TEST_F(TrainerCli, EndToEndOnMinisim) {
 #ifndef KA_HAVE_MINISIM
   GTEST_SKIP() << "minisim and keepaway_player are not built";
