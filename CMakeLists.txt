@@ -15,6 +15,7 @@ option(KA_BUILD_BENCHMARKS "Build the Google Benchmark programs" ON)
 option(KA_BUILD_FUZZERS "Build libFuzzer targets (needs clang)" OFF)
 option(KA_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(KA_WERROR "Treat warnings as errors" OFF)
+option(KA_CLANG_TIDY_TEST "Add clang_tidy_test (clang-tidy over the production code, about 8 min on 2 cores)" OFF)
 # The Python package (pybind11); off under the sanitizers, whose runtime a Python interpreter does not load.
 if(KA_SANITIZE OR KA_BUILD_FUZZERS)
   set(_ka_python_default OFF)

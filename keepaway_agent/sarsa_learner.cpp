@@ -17,7 +17,8 @@ SarsaLearner::SarsaLearner(TileCodingLayout layout, SarsaParams params) : coder_
   if (!(params_.min_trace > 0.0) || params_.min_trace > 1.0)
     throw std::invalid_argument("sarsa: min_trace must be in (0, 1]");
   weights_.assign(coder_.layout().memory, 0.0);
-  tiles_.resize(static_cast<std::size_t>(coder_.layout().actions * coder_.tiles_per_action()));
+  tiles_.resize(static_cast<std::size_t>(coder_.layout().actions) *
+                static_cast<std::size_t>(coder_.tiles_per_action()));
   q_.assign(static_cast<std::size_t>(coder_.layout().actions), 0.0);
 }
 

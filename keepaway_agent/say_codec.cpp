@@ -49,7 +49,8 @@ std::string encode_say(const SayInfo& info) {
   s += kDigits[static_cast<std::size_t>(self / (kBase * kBase))];
   s += kDigits[static_cast<std::size_t>(self / kBase % kBase)];
   s += kDigits[static_cast<std::size_t>(self % kBase)];
-  s += kDigits[static_cast<std::size_t>(std::clamp(info.ball_age, 0, kMaxSayBallAge) * 2 + (info.kicked ? 1 : 0))];
+  const int age_and_kick = std::clamp(info.ball_age, 0, kMaxSayBallAge) * 2 + (info.kicked ? 1 : 0);
+  s += kDigits[static_cast<std::size_t>(age_and_kick)];
   return s;
 }
 

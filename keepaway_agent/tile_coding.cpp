@@ -13,8 +13,12 @@ std::vector<double> classic_tile_widths(int keepers, int takers) {
   if (keepers < 2 || takers < 1)
     throw std::invalid_argument("classic_tile_widths: needs n >= 2 keepers and t >= 1 takers");
   // The integer divisions are the classic code's: C++ truncation, so (j - 1) / (t - 1) is -1 for j = 0 when t = 2.
-  auto keeper_width = [&](int i) { return keepers > 2 ? 2.0 + (i - 1) / (keepers - 2) : 2.0; };
-  auto taker_width = [&](int j) { return takers > 1 ? 3.0 + (j - 1) / (takers - 1) : 3.0; };
+  auto keeper_width = [&](int i) {
+    return keepers > 2 ? 2.0 + (i - 1) / (keepers - 2) : 2.0;  // NOLINT(bugprone-integer-division): as above
+  };
+  auto taker_width = [&](int j) {
+    return takers > 1 ? 3.0 + (j - 1) / (takers - 1) : 3.0;  // NOLINT(bugprone-integer-division): as above
+  };
   std::vector<double> w{2.0};
   for (int i = 1; i < keepers; ++i) w.push_back(keeper_width(i));
   for (int j = 0; j < takers; ++j) w.push_back(taker_width(j));

@@ -126,7 +126,8 @@ class CallablePolicy final : public keepaway::Policy {
 /// n environments stepped together: each env's match runs on its own thread, the GIL released.
 class VecEnv {
  public:
-  VecEnv(int n, EnvOptions options, std::uint64_t seed) : seed_(seed), episodes_(static_cast<std::size_t>(n), 0) {
+  VecEnv(int n, const EnvOptions& options, std::uint64_t seed)
+      : seed_(seed), episodes_(static_cast<std::size_t>(n), 0) {
     if (n < 1 || n > 1024) throw std::invalid_argument("n must be in 1..1024, got " + std::to_string(n));
     for (int i = 0; i < n; ++i) envs_.push_back(std::make_unique<KeepawayEnv>(options));
   }

@@ -147,6 +147,7 @@ int main(int argc, char** argv) {
     if (frames.back() != times.back()) frames.push_back(times.back());  // the end is always shown
     if (!strip.empty()) {
       std::vector<render::Image> images;
+      images.reserve(frames.size());
       render::View small = view;
       for (int t : frames) images.push_back(render::paint(*builder.at(t, trail_from), small));
       render::write_png(render::tile(images, columns), strip);
@@ -154,6 +155,7 @@ int main(int argc, char** argv) {
     }
     if (!gif.empty()) {
       std::vector<render::Image> images;
+      images.reserve(frames.size());
       for (int t : frames) images.push_back(picture(t));
       render::write_gif(images, gif, delay_ms / 10);
       std::printf("render: %s: %zu frames -> %s\n", what.c_str(), images.size(), gif.c_str());

@@ -8,7 +8,7 @@ packages=(build-essential cmake ninja-build pkg-config
   libboost-dev libboost-system-dev libeigen3-dev libspdlog-dev libfmt-dev
   libgtest-dev libgmock-dev libbenchmark-dev libcli11-dev nlohmann-json3-dev
   clang libclang-rt-14-dev gnuplot-nox python3 python3-dev python3-numpy python3-scipy python3-matplotlib
-  pybind11-dev python3-pytest libcairo2-dev libgif-dev clang-format libopenmpi-dev openmpi-bin)
+  pybind11-dev python3-pytest libcairo2-dev libgif-dev clang-format clang-tidy libopenmpi-dev openmpi-bin)
 
 missing=()
 for p in "${packages[@]}"; do

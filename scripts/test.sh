@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
-# Sets up, builds and runs the whole test suite with ctest. With CI=true it builds with -Werror; with CI=true or
-# --sanitize it then runs the suite again in an AddressSanitizer + UndefinedBehaviorSanitizer build (build-asan/).
+# Sets up, builds and runs the whole test suite with ctest. With CI=true it builds with -Werror and adds the
+# clang-tidy check of the production code; with CI=true or --sanitize it then runs the suite again in an
+# AddressSanitizer + UndefinedBehaviorSanitizer build (build-asan/).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 sanitize=0
@@ -8,12 +9,12 @@ if [ "${CI:-}" = "true" ]; then sanitize=1; fi
 case "${1:-}" in
   --sanitize) sanitize=1 ;;
   --no-sanitize) sanitize=0 ;;
-  -h|--help) sed -n '2,3p' "$0"; exit 0 ;;
+  -h|--help) sed -n '2,4p' "$0"; exit 0 ;;
   "") ;;
   *) echo "test.sh: unknown argument '$1' (see --help)" >&2; exit 2 ;;
 esac
 extra=()
-if [ "${CI:-}" = "true" ]; then extra+=(-DKA_WERROR=ON); fi
+if [ "${CI:-}" = "true" ]; then extra+=(-DKA_WERROR=ON -DKA_CLANG_TIDY_TEST=ON); fi
 scripts/setup.sh "${extra[@]}"
 jobs=$(nproc 2>/dev/null || echo 2)
 (cd build && ctest --output-on-failure -j "$jobs" --timeout 600)

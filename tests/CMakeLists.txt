@@ -33,6 +33,11 @@ set_tests_properties(compare_runs_test PROPERTIES TIMEOUT 120 SKIP_RETURN_CODE 7
 # The tree's C++ is formatted as .clang-format says (Debian's clang-format).
 add_test(NAME clang_format_test COMMAND ${PROJECT_SOURCE_DIR}/scripts/check_format.sh)
 set_tests_properties(clang_format_test PROPERTIES TIMEOUT 300 SKIP_RETURN_CODE 77)
+# The production code passes .clang-tidy's checks (Debian's clang-tidy; on in CI: scripts/test.sh with CI=true).
+if(KA_CLANG_TIDY_TEST)
+  add_test(NAME clang_tidy_test COMMAND ${PROJECT_SOURCE_DIR}/scripts/check_tidy.sh ${CMAKE_BINARY_DIR})
+  set_tests_properties(clang_tidy_test PROPERTIES TIMEOUT 3000 SKIP_RETURN_CODE 77 RUN_SERIAL TRUE)
+endif()
 # scripts/learning_curve on synthetic learning runs; needs Debian's python3-numpy and python3-matplotlib.
 add_test(NAME learning_curve_test COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/scripts/test_learning_curve.py)
 set_tests_properties(learning_curve_test PROPERTIES TIMEOUT 120 SKIP_RETURN_CODE 77)

@@ -180,6 +180,7 @@ void ThreePhaseGa::generation_(GaState& state) {
     candidates.push_back(state.population[i]);
   }
   std::vector<Individual*> ptrs;
+  ptrs.reserve(candidates.size());
   for (Individual& c : candidates) ptrs.push_back(&c);
   evaluate_(ptrs, config_.episodes_best, "nb", state, row);
   int entered = 0;

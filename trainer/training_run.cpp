@@ -2,6 +2,7 @@
 #include "trainer/training_run.hpp"
 
 #include <chrono>
+#include <cmath>
 #include <ctime>
 #include <stdexcept>
 #include <thread>
@@ -29,7 +30,7 @@ std::string iso_now() {
 
 std::string format_duration(double s) {
   if (!(s >= 0.0)) return "?";
-  const auto total = static_cast<long long>(s + 0.5);
+  const long long total = std::llround(s);
   char buf[48];
   if (total >= 3600) {
     std::snprintf(buf, sizeof buf, "%lldh%02lldm", total / 3600, (total % 3600) / 60);

@@ -9,6 +9,7 @@
 #include "minisim/core/play_mode.hpp"
 #include "rcss_client/protocol/geometry.hpp"
 #include "rcss_client/protocol/messages.hpp"
+#include "rcss_client/protocol/player_commands.hpp"
 
 namespace minisim {
 
@@ -19,66 +20,28 @@ using rcss::protocol::ViewWidth;
 
 namespace cmd {
 
-/// (move X Y): place the player before kick-off, in the player's own side frame (m; the core mirrors the right side).
-struct Move {
-  Vec2 pos;
-};
-/// (dash POWER [DIR]): power in [min_dash_power, max_dash_power], direction relative to the body (deg).
-struct Dash {
-  double power = 0.0;
-  double dir_deg = 0.0;
-};
-/// (turn MOMENT): moment in deg, reduced by speed and inertia_moment.
-struct Turn {
-  double moment_deg = 0.0;
-};
-/// (turn_neck MOMENT): neck moment in deg, relative, within minneckmoment..maxneckmoment.
-struct TurnNeck {
-  double moment_deg = 0.0;
-};
-/// (kick POWER DIR): power in [minpower, maxpower], direction relative to the body (deg).
-struct Kick {
-  double power = 0.0;
-  double dir_deg = 0.0;
-};
-/// (tackle POWER_OR_DIR [on|off]): accepted and counted; foul is the v14+ second argument.
-struct Tackle {
-  double power_or_dir = 0.0;
-  bool foul = false;
-};
-/// (catch DIR): accepted and counted (deg relative to the body).
-struct Catch {
-  double dir_deg = 0.0;
-};
+using rcss::protocol::cmd::AttentionTo;
+using rcss::protocol::cmd::Bye;
+using rcss::protocol::cmd::Catch;
+using rcss::protocol::cmd::Dash;
+using rcss::protocol::cmd::Done;
+using rcss::protocol::cmd::Kick;
+using rcss::protocol::cmd::Move;
+using rcss::protocol::cmd::PointTo;
+using rcss::protocol::cmd::Say;
+using rcss::protocol::cmd::Tackle;
+using rcss::protocol::cmd::Turn;
+using rcss::protocol::cmd::TurnNeck;
+
 /// (change_view WIDTH [QUALITY]).
 struct ChangeView {
   ViewWidth width = ViewWidth::kNormal;
   std::optional<ViewQuality> quality;  ///< nullopt: unchanged (v18+ form without quality)
 };
-/// (say MSG): the message text without quotes.
-struct Say {
-  std::string message;
-};
-/// (pointto DIST DIR) or (pointto off).
-struct PointTo {
-  bool off = false;
-  double dist = 0.0;     ///< m
-  double dir_deg = 0.0;  ///< relative to the body
-};
-/// (attentionto our|opp|l|r UNUM) or (attentionto off).
-struct AttentionTo {
-  bool off = false;
-  bool our = true;  ///< true: own team, false: opponents
-  int unum = 0;
-};
 /// (score): asks for (score T OUR THEIR).
 struct Score {};
 /// (sense_body): asks for a sense_body now.
 struct SenseBodyRequest {};
-/// (done): synchronous mode, the player has finished its cycle.
-struct Done {};
-/// (bye): the player leaves.
-struct Bye {};
 /// (synch_see): switch the player to synchronous vision.
 struct SynchSee {};
 /// (ear on|off [our|opp] [partial|complete]).

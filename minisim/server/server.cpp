@@ -546,9 +546,8 @@ void Server::step(std::int64_t now_ms) {
   batch.reserve(pending_.size());
   for (auto& p : pending_)
     if (!p.commands.empty()) {
-      batch.push_back(std::move(p));
+      batch.push_back(PlayerCommands{p.player, std::move(p.commands)});
       p.commands.clear();
-      p.player = batch.back().player;
     }
   const StepEvents events = sim_->step(batch);
   ++stats_.cycles;

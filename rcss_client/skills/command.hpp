@@ -8,67 +8,30 @@
 
 #include "rcss_client/protocol/commands.hpp"
 #include "rcss_client/protocol/geometry.hpp"
+#include "rcss_client/protocol/player_commands.hpp"
 
 namespace rcss::client {
 
 class WorldModel;
 
 namespace cmd {
-/// (dash POWER DIR): power in [min_dash_power, max_dash_power], direction relative to the body (deg).
-struct Dash {
-  double power = 0.0;
-  double dir_deg = 0.0;
-};
-/// (turn MOMENT): moment in deg, divided by 1 + inertia_moment * speed by the server.
-struct Turn {
-  double moment_deg = 0.0;
-};
-/// (turn_neck MOMENT): relative neck turn in deg (the neck stays within minneckang..maxneckang).
-struct TurnNeck {
-  double moment_deg = 0.0;
-};
-/// (kick POWER DIR): power in [minpower, maxpower], direction relative to the body (deg).
-struct Kick {
-  double power = 0.0;
-  double dir_deg = 0.0;
-};
-/// (move X Y): before kick-off, in the player's own side frame (m).
-struct Move {
-  protocol::Vec2 pos;
-};
-/// (say "MSG").
-struct Say {
-  std::string message;
-};
+using protocol::cmd::AttentionTo;
+using protocol::cmd::Bye;
+using protocol::cmd::Catch;
+using protocol::cmd::Dash;
+using protocol::cmd::Done;
+using protocol::cmd::Kick;
+using protocol::cmd::Move;
+using protocol::cmd::PointTo;
+using protocol::cmd::Say;
+using protocol::cmd::Tackle;
+using protocol::cmd::Turn;
+using protocol::cmd::TurnNeck;
 /// (change_view WIDTH [QUALITY]).
 struct ChangeView {
   protocol::ViewWidthCmd width = protocol::ViewWidthCmd::kNormal;
   protocol::ViewQualityCmd quality = protocol::ViewQualityCmd::kNone;  ///< kNone: the v18+ form without quality
 };
-/// (catch DIR).
-struct Catch {
-  double dir_deg = 0.0;
-};
-/// (tackle POWER_OR_DIR).
-struct Tackle {
-  double power_or_dir = 0.0;
-};
-/// (pointto DIST DIR) or (pointto off).
-struct PointTo {
-  bool off = false;
-  double dist = 0.0;
-  double dir_deg = 0.0;
-};
-/// (attentionto our|opp UNUM) or (attentionto off).
-struct AttentionTo {
-  bool off = false;
-  bool our = true;
-  int unum = 0;
-};
-/// (done): the end of a synchronous-mode cycle.
-struct Done {};
-/// (bye): leave the server.
-struct Bye {};
 }  // namespace cmd
 
 /// One player command.

@@ -45,7 +45,8 @@ Vec2 unit_deg(double deg) {
   static const Table table;
   if (deg >= -360.0 && deg <= 360.0) {
     const int r = static_cast<int>(deg);
-    if (r == deg) return table.v[static_cast<std::size_t>(r + 360)];
+    const int index = r + 360;
+    if (r == deg) return table.v[static_cast<std::size_t>(index)];
   }
   return Vec2::polar_deg(1.0, deg);
 }

@@ -98,7 +98,7 @@ class ExternalPolicy final : public keepaway::Policy {
   int unum_;
 };
 
-void run_match(std::shared_ptr<Shared> shared, MatchOptions options, long cap) {
+void run_match(const std::shared_ptr<Shared>& shared, MatchOptions options, long cap) {
   Shared& s = *shared;
   try {
     InProcessMatch match(std::move(options));
@@ -222,7 +222,8 @@ std::vector<double> KeepawayEnv::reset_wait() {
   }
   shared_->pending = true;
   shared_->last_cycle = shared_->cycle;
-  shared_->last_cycle_of.assign(static_cast<std::size_t>(options_.setup.keepers + 1), -1);
+  const int slots = options_.setup.keepers + 1;  // uniform numbers 1..n
+  shared_->last_cycle_of.assign(static_cast<std::size_t>(slots), -1);
   shared_->last_cycle_of[static_cast<std::size_t>(shared_->decider)] = shared_->cycle;
   return shared_->features;
 }

@@ -10,7 +10,8 @@
 
 namespace trainer::mpi {
 
-int serve_worker(MpiSession& session, const WorkerEvaluatorFactory& factory, std::shared_ptr<spdlog::logger> log) {
+int serve_worker(MpiSession& session, const WorkerEvaluatorFactory& factory,
+                 const std::shared_ptr<spdlog::logger>& log) {
   session.send(0, kHello,
                nlohmann::json::to_msgpack(nlohmann::json{
                    {"host", session.host()}, {"pid", static_cast<long>(getpid())}, {"cores", usable_cores()}}));

@@ -17,6 +17,7 @@ namespace trainer::mpi {
 using WorkerEvaluatorFactory = std::function<std::shared_ptr<Evaluator>(const nlohmann::json& config)>;
 
 /// Serves rank 0 until it says stop; returns the process's exit code (0, or 1 after an error it reported).
-int serve_worker(MpiSession& session, const WorkerEvaluatorFactory& factory, std::shared_ptr<spdlog::logger> log);
+int serve_worker(MpiSession& session, const WorkerEvaluatorFactory& factory,
+                 const std::shared_ptr<spdlog::logger>& log);
 
 }  // namespace trainer::mpi

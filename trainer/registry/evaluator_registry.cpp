@@ -87,7 +87,7 @@ decltype(RunSpec::evaluator_factory) evaluator_factory(bool paired_episodes, mpi
   };
 }
 
-mpi::WorkerEvaluatorFactory worker_evaluator_factory(std::shared_ptr<spdlog::logger> logger) {
+mpi::WorkerEvaluatorFactory worker_evaluator_factory(const std::shared_ptr<spdlog::logger>& logger) {
   return [logger](const nlohmann::json& config) -> std::shared_ptr<Evaluator> {
     const EvaluatorSettings s = evaluator_settings_from_json(config.at("settings"));
     const GenomeLayout layout = ga_config_from_json(config.at("ga")).layout;

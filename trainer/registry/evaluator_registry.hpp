@@ -33,7 +33,7 @@ std::unique_ptr<Evaluator> make_any_evaluator(const EvaluatorSettings& settings,
 decltype(RunSpec::evaluator_factory) evaluator_factory(bool paired_episodes, mpi::MpiSession* session = nullptr);
 
 /// What an MPI worker rank builds from the configuration rank 0's MPI evaluator sends it.
-mpi::WorkerEvaluatorFactory worker_evaluator_factory(std::shared_ptr<spdlog::logger> logger);
+mpi::WorkerEvaluatorFactory worker_evaluator_factory(const std::shared_ptr<spdlog::logger>& logger);
 
 /// How a program that offers --evaluator mpi starts: MPI when an MPI launcher started it (`session`, else null), and
 /// on a worker rank (not 0) the whole life of that rank, serving rank 0 (`worker_exit` its exit code). `program`
