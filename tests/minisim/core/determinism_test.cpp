@@ -34,17 +34,7 @@ Outcome run_match(std::uint64_t seed, int cycles) {
     for (std::size_t i = 0; i < w.players.size(); ++i) {
       const PlayerState& p = w.players[i];
       cmds[i].player = static_cast<PlayerId>(i);
-      cmds[i].commands.clear();
-      const Vec2 to_ball = w.ball.pos - p.pos;
-      const double rel = rcss::protocol::normalize_deg(to_ball.dir_deg() - p.body_deg);
-      if (p.side == Side::kLeft && to_ball.norm() < 1.0) {
-        cmds[i].commands.push_back(cmd::Kick{60.0, rcss::protocol::normalize_deg(120.0 * p.unum - p.body_deg)});
-      } else if (std::fabs(rel) > 20.0) {
-        cmds[i].commands.push_back(cmd::Turn{rel});
-      } else {
-        cmds[i].commands.push_back(cmd::Dash{p.side == Side::kLeft ? 40.0 : 100.0, 0.0});
-      }
-      cmds[i].commands.push_back(cmd::TurnNeck{c % 2 ? 10.0 : -10.0});
+      cmds[i].commands = test::scripted_body_commands(w, p, c);
       char msg[8];
       std::snprintf(msg, sizeof msg, "k%d", c % 100);
       cmds[i].commands.push_back(cmd::Say{msg});
