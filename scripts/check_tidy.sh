@@ -15,7 +15,9 @@ trap 'rm -f "$out"' EXIT
 # run-clang-tidy takes regular expressions of files; each path is anchored so only these files are checked.
 patterns=()
 for f in "${files[@]}"; do patterns+=("$PWD/$f\$"); done
-if ! run-clang-tidy -quiet -p "$build" -j "$jobs" "${patterns[@]}" >"$out" 2>&1 ||
+# GCC's flags that clang does not take (the Python module's -fno-fat-lto-objects) are not findings.
+if ! run-clang-tidy -quiet -p "$build" -j "$jobs" -extra-arg=-Wno-ignored-optimization-argument \
+  -extra-arg=-Wno-unknown-warning-option "${patterns[@]}" >"$out" 2>&1 ||
   grep -qE "(warning|error): " "$out"; then
   grep -E "(warning|error): " "$out" | sort -u >&2 || cat "$out" >&2
   echo "check_tidy: findings in the ${#files[@]} production files (see above)" >&2
