@@ -261,10 +261,6 @@ int run_trainer(int argc, char** argv, trainer::mpi::MpiSession* mpi) {
     if (jobs < 1 || jobs > 256)
       throw CLI::ValidationError("--jobs " + std::to_string(jobs) + " is out of range (1..256)");
     if (stop_after < -1) throw CLI::ValidationError("--stop-after-generation must be >= 0");
-    const auto& kinds = trainer::registry::evaluator_kinds();
-    if (std::find(kinds.begin(), kinds.end(), ev.kind) == kinds.end()) {
-      throw CLI::ValidationError("--evaluator " + ev.kind + " is not known (allowed: inprocess, mpi, process, fake)");
-    }
     std::string command;
     for (int i = 0; i < argc; ++i) command += (i ? " " : "") + std::string(argv[i]);
 

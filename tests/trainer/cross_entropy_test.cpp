@@ -1,16 +1,11 @@
-// Tests of cross-entropy breeding: the elite fit's numbers, its errors, sampling within bounds, and the GA with
-// --cem-elite (mean first, improvement on the fake landscape, resume).
+// Tests of cross-entropy breeding's parts: the elite fit's numbers, its errors, sampling within bounds (the GA with
+// --cem-elite is tested in three_phase_test.cpp).
 #include "trainer/cross_entropy.hpp"
 
 #include <gtest/gtest.h>
 
-#include <spdlog/sinks/null_sink.h>
 #include <cmath>
 #include <stdexcept>
-
-#include "trainer/fake_evaluator.hpp"
-#include "trainer/run_files.hpp"
-#include "trainer/three_phase.hpp"
 
 namespace trainer {
 namespace {
@@ -68,61 +63,6 @@ TEST(CrossEntropy, SamplesFollowTheDistributionWithinBounds) {
   EXPECT_NEAR(sq / kN, 0.516, 0.02);            // E[clamp(Z, -1, 1)^2] = 0.683 - 2 phi(1) + 2 P(Z > 1) = 0.516
   EXPECT_NEAR(at_hi / double(kN), 0.46, 0.02);  // P(N(0.9, 1) > 1) = 0.46
   EXPECT_EQ(mean_genome(GeneDistribution{{-3.0, 0.5}, {1.0, 1.0}}, b).genes, (std::vector<double>{-1.0, 0.5}));
-}
-
-std::shared_ptr<spdlog::logger> quiet() {
-  return std::make_shared<spdlog::logger>("test", std::make_shared<spdlog::sinks::null_sink_mt>());
-}
-
-GaConfig cem_config() {
-  GaConfig c;
-  c.seed = 5;
-  c.population = 20;
-  c.episodes_best = 5;
-  c.episodes_generation = 2;
-  c.episodes_final = 7;
-  c.max_generations = 30;
-  c.convergence_limit = 100;
-  c.best_list_size = 3;
-  c.cem_elite = 5;
-  return c;
-}
-
-TEST(ThreePhaseGaCrossEntropy, FirstChildIsTheEliteMeanTheRestAreDrawn) {
-  FakeEvaluator ev;
-  ThreePhaseGa ga(cem_config(), ev, quiet());
-  GaState s = ga.initial_state();
-  ga.step(s);
-  const GeneDistribution d = fit_elite(s.population, 5, 0.05);
-  const Population kids = ga.breed(s.population, s, 1);
-  ASSERT_EQ(kids.size(), 20u);
-  EXPECT_EQ(kids[0].genome.genes, mean_genome(d, GeneBounds{}).genes);
-  for (std::size_t i = 1; i < kids.size(); ++i) {
-    EXPECT_NE(kids[i].genome.genes, kids[0].genome.genes);
-    EXPECT_EQ(kids[i].born, 1);
-  }
-}
-
-TEST(ThreePhaseGaCrossEntropy, ImprovesOnTheFakeLandscapeAndResumes) {
-  FakeEvaluator ev;
-  ThreePhaseGa ga(cem_config(), ev, quiet());
-  GaState full = ga.initial_state();
-  ga.evolve(full);
-  EXPECT_GT(full.history.back().mean, full.history.front().mean + 3.0);
-  EXPECT_GT(full.history.back().best_list_max, full.history.front().best_list_max + 3.0);
-
-  GaState part = ga.initial_state();
-  for (int i = 0; i < 4; ++i) ga.step(part);
-  GaState resumed = ga_state_from_json(nlohmann::json::parse(to_json(part).dump()));
-  ga.evolve(resumed);
-  EXPECT_EQ(resumed, full);
-
-  GaConfig plain = cem_config();
-  plain.cem_elite = 0;
-  ThreePhaseGa other(plain, ev, quiet());
-  GaState o = other.initial_state();
-  other.evolve(o);
-  EXPECT_NE(generations_csv(o.history), generations_csv(full.history));
 }
 
 }  // namespace

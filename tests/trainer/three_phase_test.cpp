@@ -9,6 +9,7 @@
 #include <cmath>
 #include <set>
 
+#include "trainer/cross_entropy.hpp"
 #include "trainer/fake_evaluator.hpp"
 #include "trainer/run_files.hpp"
 
@@ -329,6 +330,54 @@ TEST(ThreePhaseGa, EvaluatorReturningTooFewEpisodesIsAnError) {
   ThreePhaseGa ga(small_config(), ev, quiet());
   GaState s = ga.initial_state();
   EXPECT_THROW(ga.step(s), EvaluationError);
+}
+
+/// small_config() with cross-entropy breeding (5 of 20 fitted), 30 generations.
+GaConfig cem_config() {
+  GaConfig c = small_config();
+  c.seed = 5;
+  c.population = 20;
+  c.max_generations = 30;
+  c.convergence_limit = 100;
+  c.cem_elite = 5;
+  return c;
+}
+
+TEST(ThreePhaseGaCrossEntropy, FirstChildIsTheEliteMeanTheRestAreDrawn) {
+  FakeEvaluator ev;
+  ThreePhaseGa ga(cem_config(), ev, quiet());
+  GaState s = ga.initial_state();
+  ga.step(s);
+  const GeneDistribution d = fit_elite(s.population, 5, 0.05);
+  const Population kids = ga.breed(s.population, s, 1);
+  ASSERT_EQ(kids.size(), 20u);
+  EXPECT_EQ(kids[0].genome.genes, mean_genome(d, GeneBounds{}).genes);
+  for (std::size_t i = 1; i < kids.size(); ++i) {
+    EXPECT_NE(kids[i].genome.genes, kids[0].genome.genes);
+    EXPECT_EQ(kids[i].born, 1);
+  }
+}
+
+TEST(ThreePhaseGaCrossEntropy, ImprovesOnTheFakeLandscapeAndResumes) {
+  FakeEvaluator ev;
+  ThreePhaseGa ga(cem_config(), ev, quiet());
+  GaState full = ga.initial_state();
+  ga.evolve(full);
+  EXPECT_GT(full.history.back().mean, full.history.front().mean + 3.0);
+  EXPECT_GT(full.history.back().best_list_max, full.history.front().best_list_max + 3.0);
+
+  GaState part = ga.initial_state();
+  for (int i = 0; i < 4; ++i) ga.step(part);
+  GaState resumed = ga_state_from_json(nlohmann::json::parse(to_json(part).dump()));
+  ga.evolve(resumed);
+  EXPECT_EQ(resumed, full);
+
+  GaConfig plain = cem_config();
+  plain.cem_elite = 0;
+  ThreePhaseGa other(plain, ev, quiet());
+  GaState o = other.initial_state();
+  other.evolve(o);
+  EXPECT_NE(generations_csv(o.history), generations_csv(full.history));
 }
 
 }  // namespace

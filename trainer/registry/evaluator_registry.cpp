@@ -22,7 +22,7 @@ const std::vector<std::string>& evaluator_kinds() {
 void validate_settings(const EvaluatorSettings& s) {
   const auto& kinds = evaluator_kinds();
   if (std::find(kinds.begin(), kinds.end(), s.kind) == kinds.end()) {
-    throw std::invalid_argument("--evaluator " + s.kind + " is not one of inprocess, mpi, process, fake");
+    throw std::invalid_argument("--evaluator " + s.kind + " is not known (allowed: inprocess, mpi, process, fake)");
   }
   if (s.process.minisim_flags || s.kind == "inprocess" || s.kind == "mpi") {
     inprocess::MatchSetup probe;
