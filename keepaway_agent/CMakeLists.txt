@@ -1,6 +1,5 @@
 # keepaway library (features, SMDP loop, roles, policies, policy files, Sarsa learner, belief errors) and the keepaway_player and belief_errors executables.
 add_library(keepaway
-  actions.cpp
   agent.cpp
   belief_errors.cpp
   file_text.cpp

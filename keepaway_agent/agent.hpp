@@ -1,22 +1,19 @@
-// A keepaway player without transport: datagrams in, datagrams out (decode, world update, decide, encode).
+// A keepaway player: the agent (a PlayerBrain: policy, says, episodes) and the client cycle that runs it.
 #pragma once
 
-#include <cstdint>
+#include <chrono>
 #include <functional>
 #include <memory>
 #include <optional>
 #include <random>
 #include <string>
-#include <string_view>
-#include <vector>
 
 #include <spdlog/logger.h>
 
 #include "keepaway_agent/keeper.hpp"
 #include "keepaway_agent/policy.hpp"
 #include "keepaway_agent/taker.hpp"
-#include "rcss_client/protocol/decoder.hpp"
-#include "rcss_client/world/world_model.hpp"
+#include "rcss_client/player_client.hpp"
 
 namespace keepaway {
 
@@ -33,19 +30,17 @@ struct AgentConfig {
   bool say = true;        ///< share ball and own position with (say ...)
 };
 
-/// Counters for the log and tests.
+/// What only a keepaway player counts (the client counts datagrams, errors and decisions).
 struct AgentStats {
-  long datagrams = 0;
-  long decode_errors = 0;
-  long server_errors = 0;  ///< (error ...) replies
-  long cycles_acted = 0;
   long episodes = 0;        ///< episode resets heard
   long episode_cycles = 0;  ///< cycles of completed episodes, summed
   long heard_fused = 0;     ///< teammates' says that updated the world model
 };
 
-/// One player. Feed every received datagram to on_datagram; send what it appends, in order.
-class KeepawayAgent {
+/// One keeper's or taker's decisions, run by rcss::client::PlayerClient's cycle (over UDP and in-process alike):
+/// binds the keeper's policy to its uniform number, fuses teammates' says, notices episode resets, and each cycle
+/// writes its body and neck commands and then a say of where it expects the ball and itself after them.
+class KeepawayAgent final : public rcss::client::PlayerBrain {
  public:
   /// `policy` is required for keepers and ignored for takers; `rng` is the agent's seeded stream.
   KeepawayAgent(AgentConfig config, std::unique_ptr<Policy> policy, std::mt19937_64 rng,
@@ -56,37 +51,24 @@ class KeepawayAgent {
   void set_policy_factory(std::function<std::unique_ptr<Policy>(int unum)> factory) {
     policy_factory_ = std::move(factory);
   }
-  /// The first datagram: (init TEAM (version V)).
-  std::string init_command() const;
-  /// Handles one datagram; appends the datagrams to send to `out`.
-  void on_datagram(std::string_view text, std::vector<std::string>& out);
-  /// The same for a message already decoded (in-process matches hand sees over as records; what the agent does
-  /// with one is what it does with its text).
-  void on_message(const rcss::protocol::Message& message, std::vector<std::string>& out);
-  /// One cycle's decision from the current world model (what on_datagram sends on (think) or sense_body).
-  CycleCommands decide();
+  /// The client options of this agent's team and protocol version.
+  rcss::client::PlayerClientOptions client_options() const;
 
-  const rcss::client::WorldModel& world() const { return wm_; }
-  rcss::client::WorldModel& world() { return wm_; }
+  void on_connected(const rcss::protocol::InitReply& reply, rcss::client::WorldModel& world) override;
+  void on_message(const rcss::protocol::Message& message, rcss::client::WorldModel& world) override;
+  void act(const rcss::client::WorldModel& world, rcss::client::Effector& out) override;
+
   const AgentStats& stats() const { return stats_; }
   const Keeper* keeper() const { return keeper_ ? &*keeper_ : nullptr; }
   /// Saves what the keeper's policy has learned (a no-op for takers and fixed policies); throws on an I/O error.
   void flush_policy() {
     if (keeper_) keeper_->flush_policy();
   }
-  bool synchronous() const { return synchronous_; }
-  bool initialised() const { return initialised_; }
   const AgentConfig& config() const { return config_; }
 
  private:
-  void handle_(const rcss::protocol::Message& message, std::vector<std::string>& out);
-  void fuse_hear(const rcss::protocol::Hear& hear);
-  void act(std::vector<std::string>& out, bool done);
-  void note_commands(const CycleCommands& c);
-  void log_belief(const std::string& commands) const;
-  /// This cycle's say: the ball and self as predicted after the commands just noted; empty with say off.
-  std::string report() const;
-  void track_episode();
+  void log_belief(const rcss::client::WorldModel& wm, const std::string& commands) const;
+  void track_episode(const rcss::client::WorldModel& wm);
 
   AgentConfig config_;
   std::function<std::unique_ptr<Policy>(int)> policy_factory_;
@@ -94,14 +76,17 @@ class KeepawayAgent {
   Taker taker_;
   std::mt19937_64 rng_;
   std::shared_ptr<spdlog::logger> log_;
-  rcss::protocol::MessageDecoder decoder_;
-  rcss::protocol::Message msg_;
-  rcss::client::WorldModel wm_;
-  bool synchronous_ = false;
-  bool initialised_ = false;
   int episode_start_time_ = -1;
-  int last_acted_cycle_ = -1;
   AgentStats stats_;
+};
+
+/// A keepaway player: its agent and the client cycle that runs it over `channel`, which must outlive it.
+struct KeepawayPlayer {
+  KeepawayPlayer(rcss::client::DatagramChannel& channel, AgentConfig config, std::unique_ptr<Policy> policy,
+                 std::mt19937_64 rng, const std::shared_ptr<spdlog::logger>& log,
+                 std::chrono::milliseconds server_timeout = std::chrono::milliseconds(5000));
+  KeepawayAgent agent;
+  rcss::client::PlayerClient client;
 };
 
 }  // namespace keepaway

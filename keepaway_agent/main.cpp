@@ -143,7 +143,6 @@ int main(int argc, char** argv) {
     rcss::client::UdpChannel channel(uopt);
     std::mt19937_64 rng(seed);
     keepaway::RunOptions ropt;
-    ropt.server_silence = std::chrono::milliseconds(silence_ms);
     ropt.max_cycles = max_cycles;
     ropt.stop = &g_stop;
     ropt.join_after = join_after;
@@ -152,20 +151,21 @@ int main(int argc, char** argv) {
       ropt.signal_file = signal_join.substr(0, signal_join.rfind(':'));
       ropt.signal_after_thinks = std::stoi(signal_join.substr(signal_join.rfind(':') + 1));
     }
-    keepaway::KeepawayAgent agent(config, std::move(policy), rng, log);
-    agent.set_policy_factory(
+    keepaway::KeepawayPlayer player(channel, config, std::move(policy), rng, log,
+                                    std::chrono::milliseconds(silence_ms));
+    player.agent.set_policy_factory(
         [&](int unum) { return keepaway::make_policy(policy_spec, keepers, takers, unum, policy_options); });
-    const auto end = keepaway::run_agent(agent, channel, ropt, *log);
-    const auto& st = agent.stats();
+    const auto end = keepaway::run_player(player, ropt, *log);
+    const auto& st = player.client.stats();
     log->info("{}: {} cycles, {} episodes, {} datagrams ({} undecodable, {} server errors)",
               end == keepaway::RunEnd::kServerGone ? "server gone"
               : end == keepaway::RunEnd::kStopped  ? "stopped"
                                                    : "cycle limit",
-              st.cycles_acted, st.episodes, st.datagrams, st.decode_errors, st.server_errors);
-    if (const auto* k = agent.keeper()) {
+              st.decisions, player.agent.stats().episodes, st.datagrams, st.decode_errors, st.server_errors);
+    if (const auto* k = player.agent.keeper()) {
       log->info("decisions {} (hold {}, pass {}, forced hold {})", k->stats().decisions, k->stats().holds,
                 k->stats().passes, k->stats().forced_holds);
-      agent.flush_policy();
+      player.agent.flush_policy();
     }
     channel.close();
   } catch (const std::exception& e) {

@@ -1,75 +1,75 @@
-// The receive loop of keepaway_player: init, then datagram in, datagrams out, with a silence timeout.
+// The join chain around a player's client cycle: wait for join_after, run, create signal_file after N thinks.
 #include "keepaway_agent/runner.hpp"
 
 #include <fstream>
 #include <stdexcept>
 #include <string>
 #include <thread>
-#include <vector>
 
 namespace keepaway {
+namespace {
 
-RunEnd run_agent(KeepawayAgent& agent, rcss::client::DatagramChannel& channel, const RunOptions& options,
-                 spdlog::logger& log) {
-  if (!options.join_after.empty()) {
-    const auto limit = std::chrono::steady_clock::now() + options.join_wait_limit;
-    while (!std::filesystem::exists(options.join_after)) {
-      if (options.stop && options.stop->load()) return RunEnd::kStopped;
-      if (std::chrono::steady_clock::now() > limit) {
-        throw std::runtime_error("--join-after: " + options.join_after.string() + " did not appear within " +
-                                 std::to_string(options.join_wait_limit.count()) +
-                                 " ms (did the previous player join?)");
-      }
-      std::this_thread::sleep_for(std::chrono::milliseconds(1));
+void wait_for_turn(const RunOptions& options) {
+  const auto limit = std::chrono::steady_clock::now() + options.join_wait_limit;
+  while (!std::filesystem::exists(options.join_after)) {
+    if (options.stop && options.stop->load()) return;
+    if (std::chrono::steady_clock::now() > limit) {
+      throw std::runtime_error("--join-after: " + options.join_after.string() + " did not appear within " +
+                               std::to_string(options.join_wait_limit.count()) + " ms (did the previous player join?)");
     }
-    std::this_thread::sleep_for(options.join_delay);
+    std::this_thread::sleep_for(std::chrono::milliseconds(1));
   }
-  channel.send(agent.init_command());
-  int thinks = 0;
-  bool signalled = options.signal_file.empty();
-  std::string in;
-  std::vector<std::string> out;
-  auto last_heard = std::chrono::steady_clock::now();
-  constexpr auto kPoll = std::chrono::milliseconds(200);
-  while (true) {
+  std::this_thread::sleep_for(options.join_delay);
+}
+
+}  // namespace
+
+RunEnd run_player(KeepawayPlayer& player, const RunOptions& options, spdlog::logger& log) {
+  if (!options.join_after.empty()) {
+    wait_for_turn(options);
     if (options.stop && options.stop->load()) return RunEnd::kStopped;
-    if (options.max_cycles >= 0 && agent.stats().cycles_acted >= options.max_cycles) return RunEnd::kCycleLimit;
-    if (!channel.is_open()) {
-      log.info("the server closed the connection");
-      return RunEnd::kServerGone;
-    }
-    if (!channel.receive(in, kPoll)) {
-      if (std::chrono::steady_clock::now() - last_heard > options.server_silence) {
-        if (!agent.initialised()) {
-          throw std::runtime_error("no reply from the server to " + agent.init_command() + " within " +
-                                   std::to_string(options.server_silence.count()) + " ms");
-        }
-        log.info("no message from the server for {} ms: it went away", options.server_silence.count());
-        return RunEnd::kServerGone;
-      }
-      continue;
-    }
-    last_heard = std::chrono::steady_clock::now();
-    if (!agent.initialised() && in.starts_with("(error")) {
-      throw std::runtime_error("the server refused the connection: " + in);
-    }
-    out.clear();
-    agent.on_datagram(in, out);
-    for (const auto& d : out) channel.send(d);
-    if (!signalled && agent.initialised() && in.starts_with("(think)") && ++thinks >= options.signal_after_thinks) {
+  }
+  auto& client = player.client;
+  if (!options.signal_file.empty()) {
+    int thinks = 0;
+    bool signalled = false;
+    client.set_observer([&](const rcss::protocol::Message& m, const rcss::client::WorldModel& wm) {
+      if (signalled || !client.connected() || !std::holds_alternative<rcss::protocol::Think>(m) ||
+          ++thinks < options.signal_after_thinks)
+        return;
       signalled = true;
-      if (agent.world().time() > 0) {
+      if (wm.time() > 0) {
         log.warn(
-            "the next player joins after kick-off (game time {}): its see timer is not where the join chain "
-            "puts it",
-            agent.world().time());
+            "the next player joins after kick-off (game time {}): its see timer is not where the join chain puts it",
+            wm.time());
       }
       std::ofstream(options.signal_file) << thinks << "\n";
       if (!std::filesystem::exists(options.signal_file)) {
         throw std::runtime_error("--signal-join: cannot create " + options.signal_file.string());
       }
-    }
+    });
   }
+  rcss::client::RunControl control;
+  control.stop = options.stop;
+  control.max_decisions = options.max_cycles;
+  rcss::client::RunResult result;
+  try {
+    result = client.run(control);
+  } catch (...) {
+    client.set_observer(nullptr);  // it refers to this frame
+    throw;
+  }
+  client.set_observer(nullptr);
+  using Reason = rcss::client::RunResult::Reason;
+  switch (result.reason) {
+    case Reason::kNoReply:
+    case Reason::kRefused: throw std::runtime_error(result.message);
+    case Reason::kStopped: return RunEnd::kStopped;
+    case Reason::kCycleLimit: return RunEnd::kCycleLimit;
+    case Reason::kServerGone:
+    case Reason::kChannelClosed: break;
+  }
+  return RunEnd::kServerGone;
 }
 
 }  // namespace keepaway

@@ -1,4 +1,5 @@
-// Runs a KeepawayAgent over a datagram channel until the server goes away, a cycle limit, or a stop request.
+// Runs a keepaway player over UDP (PlayerClient::run) with the join chain around it: wait for the previous player,
+// then release the next.
 #pragma once
 
 #include <atomic>
@@ -9,15 +10,13 @@
 #include <spdlog/logger.h>
 
 #include "keepaway_agent/agent.hpp"
-#include "rcss_client/net/datagram_channel.hpp"
 
 namespace keepaway {
 
 /// Loop limits.
 struct RunOptions {
-  std::chrono::milliseconds server_silence{5000};  ///< no datagram this long after play started: the server went away
-  long max_cycles = -1;                            ///< stop after this many cycles acted (-1: no limit)
-  const std::atomic<bool>* stop = nullptr;         ///< set from a signal handler to stop cleanly
+  long max_cycles = -1;                     ///< stop after this many cycles acted (-1: no limit)
+  const std::atomic<bool>* stop = nullptr;  ///< set from a signal handler to stop cleanly
   /// Join chain (who joins when sets how the players' see timers fall against each other): wait for this file
   /// before sending the init, then join_delay more, so that the init lands in the server's pause before a think.
   std::filesystem::path join_after;
@@ -31,9 +30,8 @@ struct RunOptions {
 /// Why the loop ended.
 enum class RunEnd { kServerGone, kCycleLimit, kStopped };
 
-/// Sends the init (after join_after, when set), then receives, updates and answers until the end. Throws
+/// Sends the init (after join_after, when set), then runs the player's cycle until the end. Throws
 /// std::runtime_error when the server never answered, the init was refused or join_after never appeared.
-RunEnd run_agent(KeepawayAgent& agent, rcss::client::DatagramChannel& channel, const RunOptions& options,
-                 spdlog::logger& log);
+RunEnd run_player(KeepawayPlayer& player, const RunOptions& options, spdlog::logger& log);
 
 }  // namespace keepaway

@@ -3,6 +3,7 @@ add_subdirectory(protocol)
 
 add_library(rcss_client
   net/loopback_channel.cpp
+  effector.cpp
   player_client.cpp
   net/udp_channel.cpp
   skills/command.cpp

@@ -7,6 +7,8 @@
 #include <string_view>
 #include <utility>
 
+#include "rcss_client/protocol/messages.hpp"
+
 namespace rcss::client {
 
 /// One end of a datagram conversation. Payloads are the message text without the NUL terminator
@@ -19,6 +21,14 @@ class DatagramChannel {
   virtual void send(std::string_view payload) = 0;
   /// Takes the oldest waiting datagram into `out` without blocking; false when none is waiting.
   virtual bool try_receive(std::string& out) = 0;
+  /// try_receive for a peer in the same process, which may hand a message over already decoded (an in-process server
+  /// does so for sees and sense_bodies, to skip printing and parsing them): then `decoded` points at the record, valid
+  /// until the next receive, and `out` is unspecified. Otherwise `decoded` is null and `out` holds the text. Channels
+  /// that carry text only (UDP, loopback) need not override it.
+  virtual bool try_receive_message(std::string& out, const protocol::Message*& decoded) {
+    decoded = nullptr;
+    return try_receive(out);
+  }
   /// Waits up to `timeout` for a datagram; false on timeout or when the channel is closed.
   virtual bool receive(std::string& out, std::chrono::milliseconds timeout) = 0;
   /// False once the channel (or, for a loopback, its peer) has been closed.

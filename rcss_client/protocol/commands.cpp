@@ -10,7 +10,8 @@ namespace rcss::protocol {
 
 void CommandWriter::append_number(std::string& out, double value) {
   if (!std::isfinite(value)) value = 0.0;
-  if (value == 0.0) value = 0.0;  // -0 prints as 0
+  // -0 prints as 0; so does a residue below %.6g's last digit of a unit (a turn of 1e-9 deg is a turn of 0).
+  if (std::fabs(value) < 5e-7) value = 0.0;
   append_g6(out, value);
 }
 

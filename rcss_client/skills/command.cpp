@@ -57,12 +57,6 @@ void write_command(const Command& c, protocol::CommandWriter& w) {
       c);
 }
 
-void append_command_text(const Command& c, std::string& out) {
-  protocol::CommandWriter w;
-  write_command(c, w);
-  out += w.view();
-}
-
 std::string commands_text(const Commands& cs) {
   protocol::CommandWriter w;
   for (const auto& c : cs) write_command(c, w);

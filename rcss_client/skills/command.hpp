@@ -1,4 +1,4 @@
-// The typed player commands skills return and player_client sends (encoded to rcssserver text, fed to the world model).
+// The typed player commands skills return and the Effector sends (encoded to rcssserver text, fed to the world model).
 // Sample wire forms: (dash 100 0), (turn 30), (turn_neck -45), (kick 80 -30), (move -10 5), (say "ab"), (done).
 #pragma once
 
@@ -45,8 +45,6 @@ bool is_body_command(const Command& c);
 
 /// Writes the command's rcssserver text through the protocol's CommandWriter, e.g. "(dash 100)".
 void write_command(const Command& c, protocol::CommandWriter& writer);
-/// Appends the command's text to `out`.
-void append_command_text(const Command& c, std::string& out);
 /// The concatenated text of several commands, as one datagram carries them.
 std::string commands_text(const Commands& cs);
 

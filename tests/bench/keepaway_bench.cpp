@@ -26,6 +26,17 @@ std::vector<std::string> load_received() {
   return out;
 }
 
+/// Sends nowhere: the benchmark measures the player's cycle, not a transport.
+class DiscardChannel final : public rcss::client::DatagramChannel {
+ public:
+  void send(std::string_view payload) override { bytes += payload.size(); }
+  bool try_receive(std::string&) override { return false; }
+  bool receive(std::string&, std::chrono::milliseconds) override { return false; }
+  bool is_open() const override { return true; }
+  void close() override {}
+  std::size_t bytes = 0;
+};
+
 void BM_AgentCycle(benchmark::State& state) {
   const auto msgs = load_received();
   if (msgs.empty()) {
@@ -36,29 +47,28 @@ void BM_AgentCycle(benchmark::State& state) {
   cfg.role = keepaway::Role::kKeeper;
   cfg.version = 12;
   auto log = std::make_shared<spdlog::logger>("bench");  // no sinks
-  keepaway::KeepawayAgent agent(cfg, keepaway::make_policy("hand", 3, 2, 1), std::mt19937_64(1), log);
-  std::vector<std::string> out;
+  DiscardChannel channel;
+  keepaway::KeepawayPlayer player(channel, cfg, keepaway::make_policy("hand", 3, 2, 1), std::mt19937_64(1), log);
   // Set-up: everything up to the first (think).
   std::size_t i = 0;
-  while (i < msgs.size() && msgs[i] != "(think)") agent.on_datagram(msgs[i++], out);
+  while (i < msgs.size() && msgs[i] != "(think)") player.client.handle(msgs[i++]);
   const std::size_t first_cycle = i + 1;
   i = first_cycle;
   long datagrams = 0;
   for (auto _ : state) {
     // One cycle: sense_body, see, hears, then (think) -> decide and encode.
     while (true) {
-      out.clear();
-      agent.on_datagram(msgs[i], out);
+      player.client.handle(msgs[i]);
       ++datagrams;
       const bool think = msgs[i] == "(think)";
       if (++i == msgs.size()) i = first_cycle;
       if (think) break;
     }
-    benchmark::DoNotOptimize(out.data());
+    benchmark::DoNotOptimize(channel.bytes);
   }
   state.counters["datagrams/cycle"] =
       benchmark::Counter(static_cast<double>(datagrams) / static_cast<double>(state.iterations()));
-  state.counters["decode_errors"] = static_cast<double>(agent.stats().decode_errors);
+  state.counters["decode_errors"] = static_cast<double>(player.client.stats().decode_errors);
   state.SetItemsProcessed(state.iterations());
 }
 BENCHMARK(BM_AgentCycle);

@@ -1,6 +1,5 @@
-// Tests of the say codec and of the command text a cycle produces.
+// Tests of the say codec.
 #include "keepaway_agent/say_codec.hpp"
-#include "keepaway_agent/actions.hpp"
 
 #include <gtest/gtest.h>
 
@@ -40,20 +39,6 @@ TEST(SayCodec, ClampsAndRefusesForeignText) {
   EXPECT_FALSE(decode_say("0123456789a").has_value());
   EXPECT_FALSE(decode_say("01234 6789").has_value());
   EXPECT_FALSE(decode_say("000000ZZZ0").has_value());  // speaker field beyond 488 x 488
-}
-
-TEST(FormatCommands, WritesRcssserverGrammar) {
-  CycleCommands c;
-  EXPECT_EQ(format_commands(c), "");
-  c.body = BodyCommand::dash(100);
-  c.turn_neck_deg = -12.5;
-  c.say = "abc";
-  EXPECT_EQ(format_commands(c), "(dash 100)(turn_neck -12.5)(say \"abc\")");
-  c = {};
-  c.body = BodyCommand::kick(37.123456789, -90.0);
-  EXPECT_EQ(format_commands(c), "(kick 37.1235 -90)");
-  c.body = BodyCommand::turn(1e-9);
-  EXPECT_EQ(format_commands(c), "(turn 0)");
 }
 
 }  // namespace

@@ -4,7 +4,7 @@ add_subdirectory(protocol)
 ka_add_test(rcss_client_test
   SOURCES net/channel_test.cpp world/localisation_test.cpp world/neck_test.cpp world/collision_test.cpp
           skills/skills_test.cpp
-          client/player_client_test.cpp
+          client/player_client_test.cpp client/effector_test.cpp
   LIBS rcss_client)
 
 # Replaying recorded datagrams through a world model: shared by the world-model and the keepaway agent tests.

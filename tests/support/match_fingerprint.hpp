@@ -28,8 +28,8 @@ struct Fnv {
 inline void add_turn(Fnv& f, const trainer::inprocess::InProcessMatch& m) {
   const std::uint64_t s = m.server().simulation().state_hash();
   f.bytes(&s, sizeof s);
-  for (int i = 0; i < m.agent_count(); ++i) {
-    const auto& w = m.agent(i).world();
+  for (int i = 0; i < m.player_count(); ++i) {
+    const auto& w = m.player(i).client.world();
     f.v(w.self().pos);
     f.v(w.self().vel);
     f.d(w.self().body_deg);
@@ -49,9 +49,10 @@ inline void add_turn(Fnv& f, const trainer::inprocess::InProcessMatch& m) {
         f.d(p.body_deg);
       }
     }
-    const auto& st = m.agent(i).stats();
-    for (long v : {st.datagrams, st.decode_errors, st.server_errors, st.cycles_acted, st.episodes, st.episode_cycles,
-                   st.heard_fused})
+    const auto& cs = m.player(i).client.stats();
+    const auto& as = m.player(i).agent.stats();
+    for (long v : {cs.datagrams, cs.decode_errors, cs.server_errors, cs.decisions, as.episodes, as.episode_cycles,
+                   as.heard_fused})
       f.bytes(&v, sizeof v);
   }
 }

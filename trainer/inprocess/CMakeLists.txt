@@ -4,6 +4,7 @@
 add_library(keepaway_inprocess
   match_setup.cpp
   in_process_match.cpp
+  player_channel.cpp
   in_process_evaluator.cpp
   keepaway_env.cpp
   policy_evaluation.cpp

@@ -1,4 +1,4 @@
-// InProcessMatch: per-client reply queues, connection in player order, and the poll / deliver lockstep loop.
+// InProcessMatch: the players' channels, connection in player order, and the poll / deliver lockstep loop.
 #include "trainer/inprocess/in_process_match.hpp"
 
 #include <algorithm>
@@ -29,97 +29,56 @@ std::shared_ptr<spdlog::logger> silent_logger() {
 
 }  // namespace
 
-/// Replies queued per client (player clients are 1..n+m), kept in send order; buffers are reused. With typed sees a
-/// see or sense_body is queued as its decoded record.
-class InProcessMatch::QueueOutbox final : public minisim::server::Outbox {
+/// The server's replies, written into the players' channels (player clients are 1..n+m). With typed sees a see or
+/// sense_body is queued as its decoded record (with its text too when `keep_text`, for on_delivery).
+class InProcessMatch::ChannelOutbox final : public minisim::server::Outbox {
  public:
-  /// One queued message: its text, or (typed) a decoded see or sense_body.
-  struct Item {
-    std::string text;
-    bool typed = false;
-    rcss::protocol::Message message;
-  };
-  /// `typed`: sees and sense_bodies go as records; `keep_text`: a record also carries the text it stands for (for
-  /// on_delivery).
-  QueueOutbox(std::size_t players, bool typed, bool keep_text)
-      : queues_(players), typed_(typed), keep_text_(keep_text) {}
+  ChannelOutbox(std::vector<std::unique_ptr<PlayerChannel>>& channels, bool typed, bool keep_text)
+      : channels_(channels), typed_(typed), keep_text_(keep_text) {}
   void send(ClientId client, std::string_view text) override {
-    if (Item* item = next_(client)) {
-      item->typed = false;
-      item->text.assign(text);
+    if (PlayerChannel* ch = channel_(client)) {
+      ch->slot().text.assign(text);
+      ch->push(false);
     }
   }
   bool send_see(ClientId client, const minisim::VisualSensation& see, int version) override {
-    Item* item = typed_slot_(client);
-    if (item == nullptr) return false;
-    auto* record = std::get_if<rcss::protocol::See>(&item->message);
-    if (record == nullptr) record = &item->message.emplace<rcss::protocol::See>();  // later sees reuse its vectors
+    PlayerChannel* ch = typed_ ? channel_(client) : nullptr;
+    if (ch == nullptr) return false;
+    PlayerChannel::Item& item = ch->slot();
+    auto* record = std::get_if<rcss::protocol::See>(&item.message);
+    if (record == nullptr) record = &item.message.emplace<rcss::protocol::See>();  // later sees reuse its vectors
     if (!minisim::server::decoded_see(see, version, *record)) return false;
     if (keep_text_) {
-      item->text.clear();
-      minisim::server::encode_see(see, version, item->text);
+      item.text.clear();
+      minisim::server::encode_see(see, version, item.text);
     }
-    commit_typed_(client);
+    ch->push(true);
     return true;
   }
   bool send_sense_body(ClientId client, const minisim::BodySensation& body, int version) override {
-    Item* item = typed_slot_(client);
-    if (item == nullptr) return false;
-    auto* record = std::get_if<rcss::protocol::SenseBody>(&item->message);
-    if (record == nullptr) record = &item->message.emplace<rcss::protocol::SenseBody>();
+    PlayerChannel* ch = typed_ ? channel_(client) : nullptr;
+    if (ch == nullptr) return false;
+    PlayerChannel::Item& item = ch->slot();
+    auto* record = std::get_if<rcss::protocol::SenseBody>(&item.message);
+    if (record == nullptr) record = &item.message.emplace<rcss::protocol::SenseBody>();
     minisim::server::decoded_sense_body(body, version, *record);
     if (keep_text_) {
-      item->text.clear();
-      minisim::server::encode_sense_body(body, version, item->text);
+      item.text.clear();
+      minisim::server::encode_sense_body(body, version, item.text);
     }
-    commit_typed_(client);
+    ch->push(true);
     return true;
   }
   void drop(ClientId) override {}
-  /// Any datagram waiting?
-  bool pending() const { return pending_ > 0; }
-  /// Moves client `index`'s datagrams out of its queue (swapped into delivered(), so both keep their buffers);
-  /// returns their count.
-  std::size_t take(std::size_t index) {
-    Queue& q = queues_[index];
-    const std::size_t n = q.size;
-    delivering_.swap(q.items);
-    q.size = 0;
-    pending_ -= n;
-    return n;
-  }
-  /// Message k of the last take().
-  const Item& delivered(std::size_t k) const { return delivering_[k]; }
 
  private:
-  struct Queue {
-    std::vector<Item> items;
-    std::size_t size = 0;
-  };
-  /// The next free item of a player's queue for a typed message (not yet queued), or null when not typed.
-  Item* typed_slot_(ClientId client) {
-    if (!typed_ || client == 0 || client > queues_.size()) return nullptr;
-    Queue& q = queues_[client - 1];
-    if (q.size == q.items.size()) q.items.emplace_back();
-    return &q.items[q.size];
+  /// The player's channel; null for the trainer, whose replies are not needed.
+  PlayerChannel* channel_(ClientId client) {
+    return client == 0 || client > channels_.size() ? nullptr : channels_[client - 1].get();
   }
-  void commit_typed_(ClientId client) {
-    Queue& q = queues_[client - 1];
-    q.items[q.size++].typed = true;
-    ++pending_;
-  }
-  Item* next_(ClientId client) {
-    if (client == 0 || client > queues_.size()) return nullptr;  // the trainer's replies are not needed
-    Queue& q = queues_[client - 1];
-    if (q.size == q.items.size()) q.items.emplace_back();
-    ++pending_;
-    return &q.items[q.size++];
-  }
-  std::vector<Queue> queues_;
+  std::vector<std::unique_ptr<PlayerChannel>>& channels_;
   bool typed_;
   bool keep_text_;
-  std::vector<Item> delivering_;
-  std::size_t pending_ = 0;
 };
 
 InProcessMatch::InProcessMatch(MatchOptions options)
@@ -127,8 +86,9 @@ InProcessMatch::InProcessMatch(MatchOptions options)
   const MatchSetup& s = options_.setup;
   auto log = options_.logger ? options_.logger : silent_logger();
   const int players = s.keepers + s.takers;
-  outbox_ = std::make_unique<QueueOutbox>(static_cast<std::size_t>(players), options_.typed_messages,
-                                          static_cast<bool>(options_.on_delivery));
+  for (int i = 0; i < players; ++i) channels_.push_back(std::make_unique<PlayerChannel>());
+  outbox_ =
+      std::make_unique<ChannelOutbox>(channels_, options_.typed_messages, static_cast<bool>(options_.on_delivery));
   minisim::server::ServerOptions so;
   so.max_episodes = 0;  // run() decides when to stop
   if (options_.paired_episodes) so.episode_reseed = match_stream_seed(s.seed, "episodes");
@@ -153,30 +113,37 @@ InProcessMatch::InProcessMatch(MatchOptions options)
     std::unique_ptr<keepaway::Policy> placeholder;
     if (c.role == keepaway::Role::kKeeper) placeholder = std::make_unique<keepaway::HoldPolicy>();
     std::mt19937_64 rng(match_stream_seed(s.seed, agent_stream_name(s, i)));
-    auto agent = std::make_unique<keepaway::KeepawayAgent>(c, std::move(placeholder), rng, log);
-    if (c.role == keepaway::Role::kKeeper) agent->set_policy_factory(factory);
-    agents_.push_back(std::move(agent));
+    auto player = std::make_unique<keepaway::KeepawayPlayer>(*channels_[static_cast<std::size_t>(i)], c,
+                                                             std::move(placeholder), rng, log);
+    if (c.role == keepaway::Role::kKeeper) player->agent.set_policy_factory(factory);
+    players_.push_back(std::move(player));
   }
 }
 
 InProcessMatch::~InProcessMatch() = default;
 
+void InProcessMatch::forward(std::size_t index) {
+  PlayerChannel& ch = *channels_[index];
+  for (const auto& d : ch.sent()) server_->receive(ClientKind::kPlayer, static_cast<ClientId>(index + 1), d, now_ms_);
+  ch.clear_sent();
+}
+
+// Each pass gives every player what was queued for it when its turn came (replies the server queues meanwhile wait
+// for the next pass), as the players of a UDP match each read their socket.
 void InProcessMatch::pump() {
-  while (outbox_->pending()) {
-    for (std::size_t i = 0; i < agents_.size(); ++i) {
-      const std::size_t n = outbox_->take(i);
-      const auto client = static_cast<ClientId>(i + 1);
-      for (std::size_t k = 0; k < n; ++k) {
-        replies_.clear();
-        const QueueOutbox::Item& item = outbox_->delivered(k);
-        if (item.typed) {
-          agents_[i]->on_message(item.message, replies_);
-        } else {
-          agents_[i]->on_datagram(item.text, replies_);
+  bool any = true;
+  while (any) {
+    any = false;
+    for (std::size_t i = 0; i < players_.size(); ++i) {
+      PlayerChannel& ch = *channels_[i];
+      for (std::size_t n = ch.waiting(); n > 0; --n) {
+        any = true;
+        players_[i]->client.poll_one();
+        if (options_.on_delivery) {
+          const PlayerChannel::Item& item = ch.last();
+          options_.on_delivery(static_cast<int>(i), item.text, item.typed ? &item.message : nullptr, ch.sent());
         }
-        if (options_.on_delivery)
-          options_.on_delivery(static_cast<int>(i), item.text, item.typed ? &item.message : nullptr, replies_);
-        for (const auto& r : replies_) server_->receive(ClientKind::kPlayer, client, r, now_ms_);
+        forward(i);
       }
     }
   }
@@ -197,14 +164,15 @@ void InProcessMatch::connect_all() {
   }
   // Players in order (keepers first: the first team joins the left side), each handshake completed before the next.
   const std::vector<int> gaps =
-      keepaway::match_join_gaps(options_.join_cycles, options_.setup.seed, static_cast<int>(agents_.size()));
-  for (std::size_t i = 0; i < agents_.size(); ++i) {
-    server_->receive(ClientKind::kPlayer, static_cast<ClientId>(i + 1), agents_[i]->init_command(), now_ms_);
+      keepaway::match_join_gaps(options_.join_cycles, options_.setup.seed, static_cast<int>(players_.size()));
+  for (std::size_t i = 0; i < players_.size(); ++i) {
+    players_[i]->client.start();
+    forward(i);
     pump();
-    if (!agents_[i]->initialised())
+    if (!players_[i]->client.connected())
       throw std::runtime_error("in-process match: player " + std::to_string(i + 1) + " was refused");
     // The gap before the next player; after the last one play starts (as the process evaluator and the UDP chain do).
-    for (int c = 0; i + 1 < agents_.size() && c < gaps[i]; ++c) {
+    for (int c = 0; i + 1 < players_.size() && c < gaps[i]; ++c) {
       if (held) trainer("(done)");
       // Before the clock starts the server paces its cycles (rcssserver's 50 ms per think): wait as it asks.
       const auto before = server_->stats().cycles;

@@ -18,6 +18,7 @@
 #include "minisim/core/match_params.hpp"
 #include "minisim/server/server.hpp"
 #include "trainer/inprocess/match_setup.hpp"
+#include "trainer/inprocess/player_channel.hpp"
 
 namespace trainer::inprocess {
 
@@ -57,8 +58,9 @@ struct MatchOptions {
       on_delivery;
 };
 
-/// A match in one thread: no sockets, no threads, no sleeping, no wall clock. The agents run the same decode,
-/// world model, decision and encode code as keepaway_player; the server the same sessions as minisim over UDP.
+/// A match in one thread: no sockets, no threads, no sleeping, no wall clock. Each player is keepaway_player's
+/// KeepawayPlayer (the same client cycle and agent) over a PlayerChannel, stepped; the server runs the same sessions
+/// as minisim over UDP.
 class InProcessMatch {
  public:
   /// Builds the params, the server and the agents (keepers first, then takers). Throws std::invalid_argument.
@@ -80,31 +82,33 @@ class InProcessMatch {
   std::string kwy_text() const { return kwy_text_; }
   const minisim::server::Server& server() const { return *server_; }
   const minisim::MatchParams& params() const { return params_; }
-  /// Player `index` (0-based, keepers first).
-  const keepaway::KeepawayAgent& agent(int index) const { return *agents_.at(static_cast<std::size_t>(index)); }
-  int agent_count() const { return static_cast<int>(agents_.size()); }
+  /// Player `index` (0-based, keepers first): its agent and its client cycle.
+  const keepaway::KeepawayPlayer& player(int index) const { return *players_.at(static_cast<std::size_t>(index)); }
+  int player_count() const { return static_cast<int>(players_.size()); }
   /// Server steps run so far.
   std::int64_t cycles() const { return server_->stats().cycles; }
   /// The virtual clock (ms).
   std::int64_t now_ms() const { return now_ms_; }
 
  private:
-  class QueueOutbox;
+  class ChannelOutbox;
   void connect_all();
+  /// Hands player `index`'s datagrams to the server.
+  void forward(std::size_t index);
   void pump();
   void collect_episodes();
 
   MatchOptions options_;
   minisim::MatchParams params_;
-  std::unique_ptr<QueueOutbox> outbox_;
+  std::vector<std::unique_ptr<PlayerChannel>> channels_;  ///< before the outbox and players that refer to them
+  std::unique_ptr<ChannelOutbox> outbox_;
   std::unique_ptr<minisim::server::Server> server_;
-  std::vector<std::unique_ptr<keepaway::KeepawayAgent>> agents_;
+  std::vector<std::unique_ptr<keepaway::KeepawayPlayer>> players_;
   std::ostringstream kwy_stream_;
   std::shared_ptr<minisim::EpisodeLog> kwy_log_;
   std::unique_ptr<std::ofstream> kwy_file_;
   std::string kwy_text_;
   std::vector<EpisodeRecord> episodes_;
-  std::vector<std::string> replies_;
   std::int64_t now_ms_ = 0;
   int episodes_seen_ = 0;
   bool started_ = false;

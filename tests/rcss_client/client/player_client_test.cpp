@@ -6,7 +6,9 @@
 #include <boost/asio/ip/udp.hpp>
 
 #include <array>
+#include <atomic>
 #include <fstream>
+#include <functional>
 
 #include "rcss_client/net/udp_channel.hpp"
 #include "rcss_client/player_client.hpp"
@@ -17,6 +19,18 @@ namespace {
 using namespace std::chrono_literals;
 
 const std::string kGt = std::string(KA_TEST_DATA_DIR) + "/transcripts/rcssserver15/ground_truth/";
+
+/// A brain that sends what `decide` returns, in order, and counts its decisions.
+struct ScriptedBrain final : PlayerBrain {
+  explicit ScriptedBrain(std::function<Commands(const WorldModel&)> d = nullptr) : decide(std::move(d)) {}
+  void act(const WorldModel& wm, Effector& out) override {
+    ++decisions;
+    if (decide)
+      for (const auto& c : decide(wm)) out.add(c);
+  }
+  std::function<Commands(const WorldModel&)> decide;
+  int decisions = 0;
+};
 
 std::vector<std::string> drain(DatagramChannel& ch) {
   std::vector<std::string> out;
@@ -29,12 +43,11 @@ TEST(PlayerClient, HandshakeAndSynchronousCycle) {
   PlayerClientOptions o;
   o.team_name = "Keepers";
   o.version = 15;
-  int decisions = 0;
-  PlayerClient client(*client_end, o, [&](const WorldModel& wm) {
-    ++decisions;
+  ScriptedBrain brain([&](const WorldModel& wm) {
     EXPECT_EQ(wm.self().unum, 2);
     return Commands{cmd::Turn{30}, cmd::Dash{100, 0}, cmd::TurnNeck{10}};  // the dash is one body command too many
   });
+  PlayerClient client(*client_end, o, brain);
   client.start();
   EXPECT_EQ(drain(*server_end), std::vector<std::string>{"(init Keepers (version 15))"});
   server_end->send("(init l 2 before_kick_off)");
@@ -47,18 +60,21 @@ TEST(PlayerClient, HandshakeAndSynchronousCycle) {
   EXPECT_TRUE(client.connected());
   EXPECT_TRUE(client.synchronous());
   EXPECT_EQ(client.world().self().side, protocol::Side::kLeft);
-  EXPECT_EQ(decisions, 1);
+  EXPECT_EQ(brain.decisions, 1);
   EXPECT_EQ(drain(*server_end), (std::vector<std::string>{"(turn 30)(turn_neck 10)", "(done)"}));
   EXPECT_EQ(client.stats().dropped_body_commands, 1);
+  // A second (think) in the same cycle (game time stands before kick-off, but sense_bodies count cycles) is
+  // answered with (done) alone: one decision per cycle.
+  server_end->send("(think)");
+  EXPECT_EQ(client.poll(), 1);
+  EXPECT_EQ(brain.decisions, 1);
+  EXPECT_EQ(drain(*server_end), std::vector<std::string>{"(done)"});
 }
 
 TEST(PlayerClient, RealTimeDecidesOncePerSenseBody) {
   auto [client_end, server_end] = make_loopback_pair();
-  int decisions = 0;
-  PlayerClient client(*client_end, {}, [&](const WorldModel&) {
-    ++decisions;
-    return Commands{cmd::Dash{50, 0}};
-  });
+  ScriptedBrain brain([](const WorldModel&) { return Commands{cmd::Dash{50, 0}}; });
+  PlayerClient client(*client_end, {}, brain);
   client.start();
   drain(*server_end);
   client.handle("(init r 1 before_kick_off)");
@@ -69,14 +85,15 @@ TEST(PlayerClient, RealTimeDecidesOncePerSenseBody) {
   client.handle(
       "(sense_body 4 (view_mode high normal) (stamina 8000 1 130600) (speed 0 0) (head_angle 0) (kick 0) (dash 1) "
       "(turn 0) (say 0) (turn_neck 0) (catch 0) (move 0) (change_view 0))");
-  EXPECT_EQ(decisions, 2);
+  EXPECT_EQ(brain.decisions, 2);
   EXPECT_FALSE(client.synchronous());
   EXPECT_EQ(drain(*server_end), (std::vector<std::string>{"(dash 50)", "(dash 50)"}));
 }
 
 TEST(PlayerClient, BadDatagramsAreCountedNotFatal) {
   auto [client_end, server_end] = make_loopback_pair();
-  PlayerClient client(*client_end, {}, nullptr);
+  ScriptedBrain idle;
+  PlayerClient client(*client_end, {}, idle);
   client.handle("(init l 1 before_kick_off)");
   client.handle("(see 3 ((f c) 10");       // unbalanced
   client.handle(std::string(70000, 'x'));  // garbage, too long
@@ -94,7 +111,8 @@ TEST(PlayerClient, RunEndsWhenTheServerGoesAway) {
   auto [client_end, server_end] = make_loopback_pair();
   PlayerClientOptions o;
   o.server_timeout = 50ms;
-  PlayerClient client(*client_end, o, nullptr);
+  ScriptedBrain idle;
+  PlayerClient client(*client_end, o, idle);
   server_end->send("(init l 1 before_kick_off)");  // answered before run() even sends: fine, FIFO
   const auto r = client.run();
   EXPECT_EQ(r.reason, RunResult::Reason::kServerGone);
@@ -104,7 +122,8 @@ TEST(PlayerClient, RunEndsWhenTheServerGoesAway) {
 
 TEST(PlayerClient, RunEndsWhenTheChannelCloses) {
   auto [client_end, server_end] = make_loopback_pair();
-  PlayerClient client(*client_end, {}, nullptr);
+  ScriptedBrain idle;
+  PlayerClient client(*client_end, {}, idle);
   server_end->send("(init l 1 before_kick_off)");
   server_end->close();
   const auto r = client.run();
@@ -113,34 +132,72 @@ TEST(PlayerClient, RunEndsWhenTheChannelCloses) {
 
 TEST(PlayerClient, RefusedInitEndsRun) {
   auto [client_end, server_end] = make_loopback_pair();
-  PlayerClient client(*client_end, {}, nullptr);
+  ScriptedBrain idle;
+  PlayerClient client(*client_end, {}, idle);
   server_end->send("(error no_more_team_or_player_or_goalie)");
   const auto r = client.run();
   EXPECT_EQ(r.reason, RunResult::Reason::kRefused);
-  EXPECT_EQ(r.message, "(error no_more_team_or_player_or_goalie)");
+  EXPECT_EQ(r.message, "the server refused the connection: (error no_more_team_or_player_or_goalie)");
+}
+
+TEST(PlayerClient, RunEndsWithNoReplyWhenTheServerNeverAnswers) {
+  auto [client_end, server_end] = make_loopback_pair();
+  PlayerClientOptions o;
+  o.server_timeout = 60ms;
+  ScriptedBrain idle;
+  PlayerClient client(*client_end, o, idle);
+  const auto r = client.run();
+  EXPECT_EQ(r.reason, RunResult::Reason::kNoReply);
+  EXPECT_EQ(r.message, "no reply from the server to (init Keepers (version 15)) within 60 ms");
+  EXPECT_EQ(drain(*server_end), std::vector<std::string>{"(init Keepers (version 15))"});
+}
+
+TEST(PlayerClient, RunStopsAtTheDecisionLimitAndOnTheStopFlag) {
+  auto [client_end, server_end] = make_loopback_pair();
+  ScriptedBrain brain([](const WorldModel&) { return Commands{cmd::Turn{5}}; });
+  PlayerClient client(*client_end, {}, brain);
+  server_end->send("(init l 1 before_kick_off)");
+  const std::string body =
+      " (view_mode high normal) (stamina 8000 1 130600) (speed 0 0) (head_angle 0) (kick 0) (dash 0) (turn 0) "
+      "(say 0) (turn_neck 0) (catch 0) (move 0) (change_view 0))";
+  for (int t = 1; t <= 5; ++t) server_end->send("(sense_body " + std::to_string(t) + body);
+  RunControl limit;
+  limit.max_decisions = 3;
+  const auto r = client.run(limit);
+  EXPECT_EQ(r.reason, RunResult::Reason::kCycleLimit);
+  EXPECT_EQ(brain.decisions, 3);
+
+  auto [client_end2, server_end2] = make_loopback_pair();
+  PlayerClient stopped(*client_end2, {}, brain);
+  std::atomic<bool> stop{true};
+  RunControl control;
+  control.stop = &stop;
+  EXPECT_EQ(stopped.run(control).reason, RunResult::Reason::kStopped);
 }
 
 TEST(PlayerClient, OptionsAreChecked) {
   auto [client_end, server_end] = make_loopback_pair();
+  ScriptedBrain idle;
   PlayerClientOptions o;
   o.version = 11;
-  EXPECT_THROW(PlayerClient(*client_end, o, nullptr), std::invalid_argument);
+  EXPECT_THROW(PlayerClient(*client_end, o, idle), std::invalid_argument);
   o.version = 20;
-  EXPECT_THROW(PlayerClient(*client_end, o, nullptr), std::invalid_argument);
+  EXPECT_THROW(PlayerClient(*client_end, o, idle), std::invalid_argument);
   o.version = 19;
   o.team_name = "bad name";
-  EXPECT_THROW(PlayerClient(*client_end, o, nullptr), std::invalid_argument);
+  EXPECT_THROW(PlayerClient(*client_end, o, idle), std::invalid_argument);
   o.team_name = "ok";
   o.server_timeout = 0ms;
-  EXPECT_THROW(PlayerClient(*client_end, o, nullptr), std::invalid_argument);
+  EXPECT_THROW(PlayerClient(*client_end, o, idle), std::invalid_argument);
   o.server_timeout = 1ms;
   o.version = 12;
-  EXPECT_NO_THROW(PlayerClient(*client_end, o, nullptr));
+  EXPECT_NO_THROW(PlayerClient(*client_end, o, idle));
 }
 
 TEST(PlayerClient, ReplaysARealGameAnsweringEveryThink) {
   auto [client_end, server_end] = make_loopback_pair();
-  PlayerClient client(*client_end, {}, [](const WorldModel&) { return Commands{cmd::Turn{10}}; });
+  ScriptedBrain brain([](const WorldModel&) { return Commands{cmd::Turn{10}}; });
+  PlayerClient client(*client_end, {}, brain);
   std::ifstream in(kGt + "gt_v15_keeper1.txt");
   ASSERT_TRUE(in);
   int thinks = 0;
@@ -168,7 +225,8 @@ TEST(PlayerClient, OverUdpAgainstAFakeServer) {
   PlayerClientOptions o;
   o.version = 12;
   o.team_name = "Takers";
-  PlayerClient client(channel, o, [](const WorldModel&) { return Commands{cmd::Dash{80, 0}}; });
+  ScriptedBrain brain([](const WorldModel&) { return Commands{cmd::Dash{80, 0}}; });
+  PlayerClient client(channel, o, brain);
   client.start();
   std::array<char, 4096> buf{};
   udp::endpoint peer;

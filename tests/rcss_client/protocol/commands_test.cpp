@@ -102,7 +102,9 @@ TEST(Commands, NumberFormat) {
   EXPECT_EQ(text(-0.5), "-0.5");
   EXPECT_EQ(text(1.0 / 3.0), "0.333333");
   EXPECT_EQ(text(123456789.0), "1.23457e+08");
-  EXPECT_EQ(text(1e-7), "1e-07");
+  EXPECT_EQ(text(1e-7), "0");
+  EXPECT_EQ(text(-4.9e-7), "0");
+  EXPECT_EQ(text(1e-6), "1e-06");
   EXPECT_EQ(text(std::numeric_limits<double>::quiet_NaN()), "0");
   EXPECT_EQ(text(std::numeric_limits<double>::infinity()), "0");
 }

@@ -35,11 +35,12 @@ TEST(InProcessMatch, PlaysTheRequestedEpisodesWithConsistentRecords) {
   }
   EXPECT_EQ(m.server().player_count(), 5);
   // Every agent took part: all acted in (almost) every cycle.
-  for (int i = 0; i < m.agent_count(); ++i) {
-    EXPECT_TRUE(m.agent(i).synchronous());
-    EXPECT_EQ(m.agent(i).stats().decode_errors, 0);
-    EXPECT_EQ(m.agent(i).stats().server_errors, 0);
-    EXPECT_GT(m.agent(i).stats().cycles_acted, eps.back().end - 5);
+  for (int i = 0; i < m.player_count(); ++i) {
+    const auto& client = m.player(i).client;
+    EXPECT_TRUE(client.synchronous());
+    EXPECT_EQ(client.stats().decode_errors, 0);
+    EXPECT_EQ(client.stats().server_errors, 0);
+    EXPECT_GT(client.stats().decisions, eps.back().end - 5);
   }
   EXPECT_EQ(m.server().stats().bad_commands, 0);
   EXPECT_EQ(m.server().stats().missed_cycles, 0);
@@ -95,8 +96,8 @@ TEST(InProcessMatch, PolicyFactoryIsUsedPerKeeper) {
   InProcessMatch m(std::move(o));
   const auto& eps = m.run(3);
   EXPECT_EQ(unums, (std::vector<int>{1, 2, 3}));
-  ASSERT_NE(m.agent(0).keeper(), nullptr);
-  EXPECT_EQ(m.agent(0).keeper()->policy().name(), "hold");
+  ASSERT_NE(m.player(0).agent.keeper(), nullptr);
+  EXPECT_EQ(m.player(0).agent.keeper()->policy().name(), "hold");
   // Always-hold episodes are short (the benchmark: about 3 s).
   double mean = 0;
   for (const auto& e : eps) mean += e.duration;
