@@ -30,9 +30,9 @@ RunEnd run_player(KeepawayPlayer& player, const RunOptions& options, spdlog::log
     if (options.stop && options.stop->load()) return RunEnd::kStopped;
   }
   auto& client = player.client;
+  int thinks = 0;  // read by the observer below until run() returns
+  bool signalled = false;
   if (!options.signal_file.empty()) {
-    int thinks = 0;
-    bool signalled = false;
     client.set_observer([&](const rcss::protocol::Message& m, const rcss::client::WorldModel& wm) {
       if (signalled || !client.connected() || !std::holds_alternative<rcss::protocol::Think>(m) ||
           ++thinks < options.signal_after_thinks)
