@@ -183,8 +183,14 @@ printf 'policy\tmatch\tjoin_gaps_thinks\n' >"$out/joins.tsv"
 csv="$out/benchmark.csv"
 echo "policy,episodes,mean_s,std_s,ci95_s,taken,out" >"$csv"
 printf 'policy\tepisodes_file\tcycle_s\n' >"$out/policies.tsv"
+declare -A used_tags=()
 for policy in "${list[@]}"; do
+  # The file names of a policy's outputs: nn:dir/x.json -> nn_x.json; a name taken already (x.json of another
+  # folder) gets _2, _3, ... so that no policy's episodes overwrite another's.
   tag=$(echo "$policy" | sed -E 's/^(nn|sarsa):.*\//\1_/; s/[^A-Za-z0-9_.-]/_/g')
+  base=$tag k=2
+  while [ -n "${used_tags[$tag]:-}" ]; do tag="${base}_$k" k=$((k + 1)); done
+  used_tags[$tag]=1
   echo "benchmark_policies: $policy, ${count[$policy]} episodes on $server_name ..." >&2
   t0=$(date +%s)
   run_policy "$policy" "$tag" "${count[$policy]}"

@@ -21,6 +21,10 @@ add_subdirectory(integration)
 add_test(NAME compare_servers_report_test
          COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/scripts/test_compare_servers_report.py)
 set_tests_properties(compare_servers_report_test PROPERTIES TIMEOUT 120 SKIP_RETURN_CODE 77)
+# scripts/benchmark_policies.sh on minisim: policy files of one name in two folders keep their own episodes.
+add_test(NAME benchmark_policies_test
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/scripts/test_benchmark_policies.sh ${CMAKE_BINARY_DIR}/bin)
+set_tests_properties(benchmark_policies_test PROPERTIES TIMEOUT 300)
 # scripts/compare_runs on synthetic run directories; needs Debian's python3-numpy and python3-matplotlib.
 if(TARGET _keepaway)
   add_test(NAME python_keepaway_test
