@@ -63,6 +63,11 @@ void PlayerClient::act(bool with_done) {
   if (with_done) send("(done)");
 }
 
+void PlayerClient::set_synchronous() {
+  if (!synchronous_) log_->info("synchronous mode: answering (think) with (done)");
+  synchronous_ = true;
+}
+
 void PlayerClient::handle(std::string_view datagram) {
   log_->trace("recv {}", datagram);
   if (auto err = decoder_.decode(datagram, message_)) {
@@ -86,8 +91,7 @@ void PlayerClient::handle(const protocol::Message& message) {
                      m.side == protocol::Side::kLeft ? "left" : "right", m.play_mode);
           brain_.on_connected(m, world_);
         } else if constexpr (std::is_same_v<T, protocol::ServerParamMsg>) {
-          if (m.params.synch_mode && !synchronous_) log_->info("synchronous mode: answering (think) with (done)");
-          synchronous_ = synchronous_ || m.params.synch_mode;
+          if (m.params.synch_mode) set_synchronous();
         } else if constexpr (std::is_same_v<T, protocol::Error>) {
           ++stats_.server_errors;
           if (!connected_) {
@@ -104,8 +108,7 @@ void PlayerClient::handle(const protocol::Message& message) {
       message);
   if (!std::holds_alternative<protocol::InitReply>(message)) brain_.on_message(message, world_);
   if (std::holds_alternative<protocol::Think>(message)) {
-    if (!synchronous_) log_->info("synchronous mode: answering (think) with (done)");
-    synchronous_ = true;
+    set_synchronous();
     act(true);
   } else if (std::holds_alternative<protocol::SenseBody>(message) && !synchronous_) {
     act(false);  // real-time servers: one decision per cycle, as soon as the cycle's sense_body is in

@@ -108,6 +108,8 @@ class PlayerClient {
  private:
   void act(bool with_done);
   void send(std::string_view text);
+  /// Synchronous mode from now on (the server said so, or sent a (think)); logged once.
+  void set_synchronous();
 
   DatagramChannel& channel_;
   PlayerClientOptions options_;
