@@ -33,6 +33,13 @@ GeneDistribution fit_elite(const Population& pop, int elite, double sigma_floor)
   return d;
 }
 
+double sigma_floor_at(double start, std::optional<double> end, int generation, int generations) {
+  if (!end) return start;
+  if (generations <= 1) return *end;
+  const double t = std::clamp(static_cast<double>(generation - 1) / static_cast<double>(generations - 1), 0.0, 1.0);
+  return std::lerp(start, *end, t);  // exactly `end` at t = 1
+}
+
 Genome sample_genome(const GeneDistribution& d, const GeneBounds& bounds, std::mt19937_64& rng) {
   std::normal_distribution<double> unit(0.0, 1.0);
   Genome g;

@@ -1,6 +1,7 @@
 // Cross-entropy breeding (an extension): a diagonal Gaussian fitted to a generation's fittest, sampled for the next.
 #pragma once
 
+#include <optional>
 #include <random>
 #include <vector>
 
@@ -19,6 +20,10 @@ struct GeneDistribution {
 /// raised by `sigma_floor` so the search keeps exploring when the elite agree. Throws std::invalid_argument when
 /// `elite` is not in 1..pop.size(), the genomes differ in length or `sigma_floor` is negative.
 GeneDistribution fit_elite(const Population& pop, int elite, double sigma_floor);
+
+/// The sigma floor of `generation` (1..generations): `start` when `end` is unset, else linear from `start` at
+/// generation 1 to `end` at `generations` (and `end` after it).
+double sigma_floor_at(double start, std::optional<double> end, int generation, int generations);
 
 /// A genome drawn from `d`, every gene clamped to `bounds`.
 Genome sample_genome(const GeneDistribution& d, const GeneBounds& bounds, std::mt19937_64& rng);

@@ -34,6 +34,10 @@ void GaConfig::validate() const {
   require(cem_elite == 0 || (cem_elite >= 2 && cem_elite <= population), "cem-elite", cem_elite,
           "0 (the GA's breeding) or 2..--population");
   require(std::isfinite(cem_sigma_floor) && cem_sigma_floor >= 0.0, "cem-sigma-floor", cem_sigma_floor, ">= 0");
+  if (cem_sigma_floor_end) {
+    require(std::isfinite(*cem_sigma_floor_end) && *cem_sigma_floor_end >= 0.0, "cem-sigma-floor-end",
+            *cem_sigma_floor_end, ">= 0");
+  }
   require(elite >= 0 && elite <= best_list_size && elite < population, "elite", elite,
           "0..best-list and below population");
   require(std::isfinite(init_sigma) && init_sigma > 0.0, "init-sigma", init_sigma, "> 0");
@@ -48,37 +52,43 @@ void GaConfig::validate() const {
   require(layout.keepers >= 2 && layout.keepers <= 11, "keepers", layout.keepers, "2..11");
   require(layout.takers >= 1 && layout.takers <= 11, "takers", layout.takers, "1..11");
   for (const int h : layout.hidden_sizes) require(h >= 1 && h <= 4096, "hidden", h, "1..4096 per layer");
+  require(!layout.tied_passes || layout.hidden_sizes.empty(), "tied-passes", "with --hidden",
+          "a linear network (no --hidden)");
 }
 
 nlohmann::json to_json(const GaConfig& c) {
-  return nlohmann::json{{"seed", c.seed},
-                        {"population", c.population},
-                        {"mutation-rate", c.mutation_rate},
-                        {"mutation-sigma", c.mutation_sigma},
-                        {"mutation-distribution", mutation_distribution_name(c.mutation_distribution)},
-                        {"crossover-rate", c.crossover_rate},
-                        {"nb", c.episodes_best},
-                        {"nd", c.episodes_generation},
-                        {"na", c.episodes_final},
-                        {"generations", c.max_generations},
-                        {"convergence", c.convergence_limit},
-                        {"best-list", c.best_list_size},
-                        {"elite", c.elite},
-                        {"init-genes", c.init_genes},
-                        {"init-sigma", c.init_sigma},
-                        {"common-seeds", c.common_seeds},
-                        {"episodes-per-match", c.episodes_per_match},
-                        {"roulette-window", c.roulette_window},
-                        {"tournament", c.tournament},
-                        {"cem-elite", c.cem_elite},
-                        {"cem-sigma-floor", c.cem_sigma_floor},
-                        {"gene-min", c.bounds.lo},
-                        {"gene-max", c.bounds.hi},
-                        {"keepers", c.layout.keepers},
-                        {"takers", c.layout.takers},
-                        {"hidden", c.layout.hidden_sizes},
-                        {"biases", c.layout.biases},
-                        {"shared-network", c.layout.shared}};
+  nlohmann::json j{{"seed", c.seed},
+                   {"population", c.population},
+                   {"mutation-rate", c.mutation_rate},
+                   {"mutation-sigma", c.mutation_sigma},
+                   {"mutation-distribution", mutation_distribution_name(c.mutation_distribution)},
+                   {"crossover-rate", c.crossover_rate},
+                   {"nb", c.episodes_best},
+                   {"nd", c.episodes_generation},
+                   {"na", c.episodes_final},
+                   {"generations", c.max_generations},
+                   {"convergence", c.convergence_limit},
+                   {"best-list", c.best_list_size},
+                   {"elite", c.elite},
+                   {"init-genes", c.init_genes},
+                   {"init-sigma", c.init_sigma},
+                   {"common-seeds", c.common_seeds},
+                   {"episodes-per-match", c.episodes_per_match},
+                   {"roulette-window", c.roulette_window},
+                   {"tournament", c.tournament},
+                   {"cem-elite", c.cem_elite},
+                   {"cem-sigma-floor", c.cem_sigma_floor},
+                   {"gene-min", c.bounds.lo},
+                   {"gene-max", c.bounds.hi},
+                   {"keepers", c.layout.keepers},
+                   {"takers", c.layout.takers},
+                   {"hidden", c.layout.hidden_sizes},
+                   {"biases", c.layout.biases},
+                   {"shared-network", c.layout.shared},
+                   {"tied-passes", c.layout.tied_passes}};
+  // Written only when set, so the checkpoints of runs without a schedule read as before.
+  if (c.cem_sigma_floor_end) j["cem-sigma-floor-end"] = *c.cem_sigma_floor_end;
+  return j;
 }
 
 GaConfig ga_config_from_json(const nlohmann::json& j, GaConfig c) {
@@ -127,6 +137,8 @@ GaConfig ga_config_from_json(const nlohmann::json& j, GaConfig c) {
         c.cem_elite = value.get<int>();
       else if (key == "cem-sigma-floor")
         c.cem_sigma_floor = value.get<double>();
+      else if (key == "cem-sigma-floor-end")
+        c.cem_sigma_floor_end = value.is_null() ? std::nullopt : std::optional<double>(value.get<double>());
       else if (key == "gene-min")
         c.bounds.lo = value.get<double>();
       else if (key == "gene-max")
@@ -141,6 +153,8 @@ GaConfig ga_config_from_json(const nlohmann::json& j, GaConfig c) {
         c.layout.biases = value.get<bool>();
       else if (key == "shared-network")
         c.layout.shared = value.get<bool>();
+      else if (key == "tied-passes")
+        c.layout.tied_passes = value.get<bool>();
       else
         throw std::invalid_argument("unknown GA parameter \"" + key + "\"");
     }

@@ -2,6 +2,7 @@
 #pragma once
 
 #include <cstdint>
+#include <optional>
 #include <vector>
 
 #include <nlohmann/json.hpp>
@@ -52,8 +53,12 @@ struct GaConfig {
   /// plus `cem_sigma_floor`): its mean is the first child, the rest are drawn from it (--cem-elite)
   int cem_elite = 0;
   double cem_sigma_floor = 0.05;  ///< gene units (--cem-sigma-floor)
-  GeneBounds bounds{};            ///< every gene's interval (--gene-min, --gene-max)
-  GenomeLayout layout{};          ///< network shape (--keepers, --takers, --hidden, --biases)
+  /// An extension: the floor falls linearly from cem_sigma_floor at generation 1 to this at max_generations (wide
+  /// early, so the distribution cannot settle on the first local optimum; narrow late, so it can fine-tune); unset:
+  /// constant (--cem-sigma-floor-end)
+  std::optional<double> cem_sigma_floor_end;
+  GeneBounds bounds{};    ///< every gene's interval (--gene-min, --gene-max)
+  GenomeLayout layout{};  ///< network shape (--keepers, --takers, --hidden, --biases)
   bool operator==(const GaConfig&) const = default;
 
   /// Throws std::invalid_argument naming the flag, the value and the allowed range for the first bad field.

@@ -11,7 +11,15 @@ std::vector<int> GenomeLayout::layer_sizes() const {
   return sizes;
 }
 
+std::vector<int> GenomeLayout::teammate_inputs(int i) const {
+  const int n = keepers;
+  const int t = takers;
+  const int k = i - 2;  // K2 is the first teammate of each group
+  return {1 + k, n + t + k, 2 * n + 2 * t - 1 + k, 3 * n + 2 * t - 2 + k};
+}
+
 std::size_t GenomeLayout::genes_per_keeper() const {
+  if (tied_passes) return static_cast<std::size_t>(inputs()) + 4 + (biases ? 1 : 0);
   const std::vector<int> sizes = layer_sizes();
   std::size_t count = 0;
   for (std::size_t l = 0; l + 1 < sizes.size(); ++l) {

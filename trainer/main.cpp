@@ -144,6 +144,10 @@ int run_trainer(int argc, char** argv, trainer::mpi::MpiSession* mpi) {
                  "with --cem-elite: added to every fitted standard deviation, gene units, so the search keeps "
                  "exploring")
       ->capture_default_str();
+  app.add_option("--cem-sigma-floor-end", ga.cem_sigma_floor_end,
+                 "with --cem-elite, an extension: the floor falls linearly from --cem-sigma-floor at generation 1 to "
+                 "this at --generations (wide early so the search does not settle on the first local optimum, "
+                 "narrow late; default: constant)");
   app.add_option("--gene-min", ga.bounds.lo, "lower bound of every gene")->capture_default_str();
   app.add_option("--gene-max", ga.bounds.hi, "upper bound of every gene")->capture_default_str();
   app.add_option("--keepers", ga.layout.keepers, "keepers (n)")->capture_default_str();
@@ -153,6 +157,10 @@ int run_trainer(int argc, char** argv, trainer::mpi::MpiSession* mpi) {
   app.add_flag("--shared-network", ga.layout.shared,
                "an extension: one network that every keeper uses (39 genes for "
                "3v2, 42 with --biases; default: one per keeper, as the thesis)");
+  app.add_flag("--tied-passes", ga.layout.tied_passes,
+               "an extension for linear networks: every pass row weighs its teammate's own inputs (distance from the "
+               "ball holder and the centre, nearest taker, open angle) with one set of 4 weights; the hold row keeps "
+               "all inputs (17 genes a network for 3v2, 18 with --biases; policies/FORMAT.md)");
   app.add_option(
          "--evaluator", ev.kind,
          "inprocess (matches in this process, deterministic), mpi (in-process matches on every rank of an MPI job: "

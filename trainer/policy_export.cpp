@@ -1,6 +1,7 @@
 // Genome <-> policy file mapping in the documented gene order (keeper, layer, row-major weights, biases).
 #include "trainer/policy_export.hpp"
 
+#include <algorithm>
 #include <stdexcept>
 #include <string>
 
@@ -15,6 +16,40 @@ keepaway::InputScaling trainer_input_scaling(const GenomeLayout& layout) {
   for (int i = layout.inputs() - (n - 1); i < layout.inputs(); ++i) s.scale[static_cast<std::size_t>(i)] = 1.0 / 90.0;
   return s;
 }
+
+namespace {
+
+/// The one layer of a tied-pass network from the genes at `g`: the hold row, the pass weights on each teammate's
+/// inputs (zero elsewhere), the hold bias (the pass biases 0).
+keepaway::DenseLayer tied_layer(const GenomeLayout& layout, const std::vector<double>& genes, std::size_t g) {
+  const auto in = static_cast<std::size_t>(layout.inputs());
+  keepaway::DenseLayer layer;
+  layer.inputs = layout.inputs();
+  layer.outputs = layout.outputs();
+  layer.weights.assign(in * static_cast<std::size_t>(layer.outputs), 0.0);
+  layer.biases.assign(static_cast<std::size_t>(layer.outputs), 0.0);
+  std::copy_n(genes.begin() + static_cast<std::ptrdiff_t>(g), in, layer.weights.begin());
+  for (int i = 2; i <= layout.keepers; ++i) {
+    const std::vector<int> own = layout.teammate_inputs(i);
+    for (std::size_t f = 0; f < own.size(); ++f) {
+      layer.weights[static_cast<std::size_t>(i - 1) * in + static_cast<std::size_t>(own[f])] = genes[g + in + f];
+    }
+  }
+  if (layout.biases) layer.biases[0] = genes[g + in + 4];
+  return layer;
+}
+
+/// One keeper's genes read back from a tied-pass layer (the inverse of tied_layer).
+std::vector<double> tied_genes(const GenomeLayout& layout, const keepaway::DenseLayer& layer) {
+  const auto in = static_cast<std::size_t>(layout.inputs());
+  std::vector<double> genes(layer.weights.begin(), layer.weights.begin() + static_cast<std::ptrdiff_t>(in));
+  for (const int input : layout.teammate_inputs(2))
+    genes.push_back(layer.weights[in + static_cast<std::size_t>(input)]);
+  if (layout.biases) genes.push_back(layer.biases[0]);
+  return genes;
+}
+
+}  // namespace
 
 keepaway::PolicyFile genome_to_policy(const GenomeLayout& layout, const Genome& genome,
                                       keepaway::Provenance provenance) {
@@ -35,6 +70,12 @@ keepaway::PolicyFile genome_to_policy(const GenomeLayout& layout, const Genome& 
     if (layout.shared) g = 0;  // every keeper reads the same genes
     keepaway::KeeperBlock block;
     block.uniform = k;
+    if (layout.tied_passes) {
+      block.layers.push_back(tied_layer(layout, genome.genes, g));
+      g += layout.genes_per_keeper();
+      policy.blocks.push_back(std::move(block));
+      continue;
+    }
     for (std::size_t l = 0; l + 1 < policy.layer_sizes.size(); ++l) {
       keepaway::DenseLayer layer;
       layer.inputs = policy.layer_sizes[l];
@@ -68,9 +109,19 @@ Genome policy_to_genome(const GenomeLayout& layout, const keepaway::PolicyFile& 
     const keepaway::KeeperBlock* block = policy.block_for(k);
     if (block == nullptr) throw std::invalid_argument("policy has no block for keeper " + std::to_string(k));
     std::vector<double> genes;
-    for (const keepaway::DenseLayer& layer : block->layers) {
-      genes.insert(genes.end(), layer.weights.begin(), layer.weights.end());
-      if (layout.biases) genes.insert(genes.end(), layer.biases.begin(), layer.biases.end());
+    if (layout.tied_passes) {
+      genes = tied_genes(layout, block->layers.front());
+      const keepaway::DenseLayer again = tied_layer(layout, genes, 0);
+      if (again.weights != block->layers.front().weights || again.biases != block->layers.front().biases) {
+        throw std::invalid_argument("keeper " + std::to_string(k) +
+                                    "'s network is not a tied-pass one (pass rows weighing each teammate's own "
+                                    "inputs alike, zero elsewhere, only the hold bias)");
+      }
+    } else {
+      for (const keepaway::DenseLayer& layer : block->layers) {
+        genes.insert(genes.end(), layer.weights.begin(), layer.weights.end());
+        if (layout.biases) genes.insert(genes.end(), layer.biases.begin(), layer.biases.end());
+      }
     }
     if (!layout.shared) {
       genome.genes.insert(genome.genes.end(), genes.begin(), genes.end());

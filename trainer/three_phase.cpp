@@ -90,7 +90,9 @@ Population ThreePhaseGa::breed(const Population& parents, GaState& state, int ge
   elite.resize(std::min(elite.size(), static_cast<std::size_t>(config_.elite)));
   for (const Individual* e : elite) children.push_back(*e);
   if (config_.cem_elite > 0) {
-    const GeneDistribution d = fit_elite(parents, config_.cem_elite, config_.cem_sigma_floor);
+    const double floor =
+        sigma_floor_at(config_.cem_sigma_floor, config_.cem_sigma_floor_end, generation, config_.max_generations);
+    const GeneDistribution d = fit_elite(parents, config_.cem_elite, floor);
     while (children.size() < size) {
       Individual c;
       c.genome = children.size() == elite.size() ? mean_genome(d, config_.bounds)

@@ -43,6 +43,15 @@ TEST(CrossEntropy, RefusesBadArguments) {
   EXPECT_THROW(fit_elite(pop, 1, NAN), std::invalid_argument);
 }
 
+TEST(CrossEntropy, SigmaFloorScheduleIsLinearFromStartToEnd) {
+  EXPECT_DOUBLE_EQ(sigma_floor_at(0.5, std::nullopt, 7, 100), 0.5);  // no schedule: constant
+  EXPECT_DOUBLE_EQ(sigma_floor_at(2.0, 0.1, 1, 20), 2.0);
+  EXPECT_DOUBLE_EQ(sigma_floor_at(2.0, 0.1, 20, 20), 0.1);
+  EXPECT_NEAR(sigma_floor_at(2.0, 0.1, 10, 20), 2.0 - 1.9 * 9.0 / 19.0, 1e-12);
+  EXPECT_DOUBLE_EQ(sigma_floor_at(2.0, 0.1, 25, 20), 0.1);  // past the last generation (a resumed, longer run)
+  EXPECT_DOUBLE_EQ(sigma_floor_at(2.0, 0.1, 1, 1), 0.1);
+}
+
 TEST(CrossEntropy, SamplesFollowTheDistributionWithinBounds) {
   const GeneDistribution d{{0.0, 0.9}, {1.0, 1.0}};
   const GeneBounds b{-1.0, 1.0};

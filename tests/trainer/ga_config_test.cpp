@@ -45,10 +45,16 @@ TEST(GaConfig, InvalidValuesNameTheFlag) {
       {[](GaConfig& c) { c.cem_elite = 1; }, "--cem-elite 1"},
       {[](GaConfig& c) { c.cem_elite = 51; }, "--cem-elite 51"},
       {[](GaConfig& c) { c.cem_sigma_floor = -0.5; }, "--cem-sigma-floor -0.5"},
+      {[](GaConfig& c) { c.cem_sigma_floor_end = -0.1; }, "--cem-sigma-floor-end -0.1"},
       {[](GaConfig& c) { c.bounds.hi = -2.0; }, "--gene-max -2"},
       {[](GaConfig& c) { c.layout.keepers = 1; }, "--keepers 1"},
       {[](GaConfig& c) { c.layout.takers = 0; }, "--takers 0"},
       {[](GaConfig& c) { c.layout.hidden_sizes = {0}; }, "--hidden 0"},
+      {[](GaConfig& c) {
+         c.layout.hidden_sizes = {4};
+         c.layout.tied_passes = true;
+       },
+       "--tied-passes with --hidden"},
   };
   for (const auto& [mutate, expected] : table) {
     GaConfig c;
@@ -75,6 +81,10 @@ TEST(GaConfig, JsonRoundTripAndUnknownKeys) {
   c.cem_sigma_floor = 0.3;
   c.mutation_distribution = MutationDistribution::kCauchy;
   c.layout.shared = true;
+  c.layout.tied_passes = true;
+  EXPECT_EQ(ga_config_from_json(to_json(c)), c);
+  EXPECT_FALSE(to_json(c).contains("cem-sigma-floor-end"));  // unset: a checkpoint reads as one written before it
+  c.cem_sigma_floor_end = 0.05;
   EXPECT_EQ(ga_config_from_json(to_json(c)), c);
   EXPECT_THROW(ga_config_from_json(nlohmann::json{{"mutation-distribution", "uniform"}}), std::invalid_argument);
   EXPECT_THROW(ga_config_from_json(nlohmann::json{{"popluation", 3}}), std::invalid_argument);

@@ -1,8 +1,10 @@
-// Tests of genome -> policy file mapping: gene order, biases, scaling, a shared network, a save/load round trip.
+// Tests of genome -> policy file mapping: gene order, biases, scaling, a shared network, tied passes, a save/load
+// round trip.
 #include "trainer/policy_export.hpp"
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <filesystem>
 #include <numeric>
 
@@ -100,6 +102,46 @@ TEST(PolicyExport, ASharedNetworkIsOneBlockOfGenesThatEveryKeeperUses) {
   } catch (const std::invalid_argument& e) {
     EXPECT_NE(std::string(e.what()).find("keeper 2"), std::string::npos) << e.what();
   }
+}
+
+TEST(PolicyExport, TiedPassesWeighEachTeammatesOwnInputsAlike) {
+  GenomeLayout layout;
+  layout.biases = true;
+  layout.tied_passes = true;
+  ASSERT_EQ(layout.genes_per_keeper(), 18u);  // 13 hold weights, 4 pass weights, the hold bias
+  ASSERT_EQ(layout.gene_count(), 54u);
+  EXPECT_EQ(layout.teammate_inputs(2), (std::vector<int>{1, 5, 9, 11}));  // FORMAT.md's groups 2, 4, 6, 7
+  EXPECT_EQ(layout.teammate_inputs(3), (std::vector<int>{2, 6, 10, 12}));
+  const Genome g = numbered(54);
+  const keepaway::PolicyFile p = genome_to_policy(layout, g);
+  const auto& k2 = p.block_for(2)->layers.at(0);  // genes 18..35
+  for (int in = 0; in < 13; ++in) EXPECT_DOUBLE_EQ(k2.weights.at(in), (18 + in) / 1000.0) << "hold row, input " << in;
+  const std::vector<int> to_k2{1, 5, 9, 11};
+  const std::vector<int> to_k3{2, 6, 10, 12};
+  for (int in = 0; in < 13; ++in) {
+    const auto f2 = std::find(to_k2.begin(), to_k2.end(), in);
+    const auto f3 = std::find(to_k3.begin(), to_k3.end(), in);
+    EXPECT_DOUBLE_EQ(k2.weights.at(13 + in), f2 == to_k2.end() ? 0.0 : (18 + 13 + (f2 - to_k2.begin())) / 1000.0)
+        << "pass to K2, input " << in;
+    EXPECT_DOUBLE_EQ(k2.weights.at(26 + in), f3 == to_k3.end() ? 0.0 : (18 + 13 + (f3 - to_k3.begin())) / 1000.0)
+        << "pass to K3, input " << in;
+  }
+  EXPECT_EQ(k2.biases, (std::vector<double>{35 / 1000.0, 0.0, 0.0}));
+  EXPECT_EQ(policy_to_genome(layout, p), g);
+
+  // A network whose pass rows are not tied is refused, naming the keeper.
+  keepaway::PolicyFile untied = p;
+  untied.blocks.at(2).layers.at(0).weights.at(26 + 0) = 0.5;
+  try {
+    (void)policy_to_genome(layout, untied);
+    ADD_FAILURE() << "an untied network was read as a tied one";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("tied-pass"), std::string::npos) << e.what();
+  }
+  // 4v3: 19 inputs; K4's inputs are the third of each teammate group.
+  GenomeLayout four{4, 3, {}, false, true, true};
+  EXPECT_EQ(four.teammate_inputs(4), (std::vector<int>{3, 9, 15, 18}));
+  EXPECT_EQ(four.gene_count(), 19u + 4u);
 }
 
 }  // namespace

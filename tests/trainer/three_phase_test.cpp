@@ -358,6 +358,25 @@ TEST(ThreePhaseGaCrossEntropy, FirstChildIsTheEliteMeanTheRestAreDrawn) {
   }
 }
 
+TEST(ThreePhaseGaCrossEntropy, SigmaFloorFollowsItsSchedule) {
+  GaConfig c = cem_config();
+  c.cem_sigma_floor = 3.0;
+  c.cem_sigma_floor_end = 0.0;
+  FakeEvaluator ev;
+  ThreePhaseGa ga(c, ev, quiet());
+  GaState s = ga.initial_state();
+  ga.step(s);
+  // Generation g's children are drawn with the floor of g: 3 at 1, 0 at 30, 1.5 + 1.5 / 29 at 15.
+  for (const auto& [g, floor] :
+       {std::pair{1, 3.0}, std::pair{15, std::lerp(3.0, 0.0, 14.0 / 29.0)}, std::pair{30, 0.0}}) {
+    GaState bred = s;
+    GaState expected = s;
+    const Population kids = ga.breed(s.population, bred, g);
+    const GeneDistribution d = fit_elite(s.population, 5, floor);
+    EXPECT_EQ(kids[1].genome.genes, sample_genome(d, c.bounds, expected.streams.mutation).genes) << "generation " << g;
+  }
+}
+
 TEST(ThreePhaseGaCrossEntropy, ImprovesOnTheFakeLandscapeAndResumes) {
   FakeEvaluator ev;
   ThreePhaseGa ga(cem_config(), ev, quiet());
