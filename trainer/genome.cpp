@@ -18,8 +18,16 @@ std::vector<int> GenomeLayout::teammate_inputs(int i) const {
   return {1 + k, n + t + k, 2 * n + 2 * t - 1 + k, 3 * n + 2 * t - 2 + k};
 }
 
+std::vector<int> GenomeLayout::holder_inputs() const {
+  std::vector<int> own;
+  own.push_back(0);
+  for (int j = 0; j < takers; ++j) own.push_back(keepers + j);                   // d(K1, T_j)
+  for (int j = 0; j < takers; ++j) own.push_back(2 * keepers + takers - 1 + j);  // d(T_j, C)
+  return own;
+}
+
 std::size_t GenomeLayout::genes_per_keeper() const {
-  if (tied_passes) return static_cast<std::size_t>(inputs()) + 4 + (biases ? 1 : 0);
+  if (tied_passes) return holder_inputs().size() + 4 + (biases ? 1 : 0);
   const std::vector<int> sizes = layer_sizes();
   std::size_t count = 0;
   for (std::size_t l = 0; l + 1 < sizes.size(); ++l) {

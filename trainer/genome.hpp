@@ -4,7 +4,8 @@
 // outputs), the weight matrix row-major (row r = weights into output unit r, `inputs` numbers per row), followed by
 // the layer's biases when biases are evolved. 3v2 with no hidden layer and no biases: 3 x (3 x 13) = 117 genes.
 // With a shared network (an extension) the chromosome is one keeper's network, used by every keeper: 39 genes.
-// With tied passes (an extension) a network's genes are the hold row, the 4 pass weights, then the hold bias.
+// With tied passes (an extension) a network's genes are the hold weights on the holder's inputs, the 4 pass weights,
+// then the hold bias.
 #pragma once
 
 #include <cstddef>
@@ -33,9 +34,10 @@ struct GenomeLayout {
   std::vector<int> hidden_sizes;  ///< hidden layer widths (empty: a single linear layer)
   bool biases = false;            ///< biases are genes too (otherwise fixed at 0)
   bool shared = false;            ///< one network for every keeper (an extension; the thesis: one per keeper)
-  /// An extension for linear networks: the pass rows share one set of weights over each teammate's own inputs
-  /// (teammate_inputs), so passing to K_i scores K_i's situation the same way for every i; the hold row keeps every
-  /// input. 3v2: 13 + 4 genes (+ the hold bias with --biases) a network instead of 39 (+ 3).
+  /// An extension for linear networks: each action is scored from its own subject's inputs, the hold row from the
+  /// ball holder's (holder_inputs), every pass row with one shared set of weights from its teammate's
+  /// (teammate_inputs), so every teammate is weighed alike. 3v2: 5 + 4 genes (+ the hold bias with --biases) a
+  /// network instead of 39 (+ 3).
   bool tied_passes = false;
   bool operator==(const GenomeLayout&) const = default;
 
@@ -48,6 +50,8 @@ struct GenomeLayout {
   /// The inputs that describe teammate K_i, i = 2..n, in the order the tied pass weights use them: d(K1, K_i),
   /// d(K_i, C), min_j d(K_i, T_j), min_j ang(K_i, K1, T_j) (policies/FORMAT.md).
   std::vector<int> teammate_inputs(int i) const;
+  /// The inputs that describe no teammate, in input order: d(K1, C), d(K1, T_j), d(T_j, C) (1 + 2t of them).
+  std::vector<int> holder_inputs() const;
   /// Genes of one keeper's network.
   std::size_t genes_per_keeper() const;
   /// Genes of the whole chromosome.

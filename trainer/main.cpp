@@ -158,9 +158,10 @@ int run_trainer(int argc, char** argv, trainer::mpi::MpiSession* mpi) {
                "an extension: one network that every keeper uses (39 genes for "
                "3v2, 42 with --biases; default: one per keeper, as the thesis)");
   app.add_flag("--tied-passes", ga.layout.tied_passes,
-               "an extension for linear networks: every pass row weighs its teammate's own inputs (distance from the "
-               "ball holder and the centre, nearest taker, open angle) with one set of 4 weights; the hold row keeps "
-               "all inputs (17 genes a network for 3v2, 18 with --biases; policies/FORMAT.md)");
+               "an extension for linear networks: each action scored from its own subject's inputs, holding from "
+               "the ball holder's (distance from the centre, the takers' distances), every pass with one set of 4 "
+               "weights from its teammate's (distance from the holder and the centre, nearest taker, open angle): "
+               "9 genes a network for 3v2, 10 with --biases (policies/FORMAT.md)");
   app.add_option(
          "--evaluator", ev.kind,
          "inprocess (matches in this process, deterministic), mpi (in-process matches on every rank of an MPI job: "

@@ -1,7 +1,6 @@
 // Genome <-> policy file mapping in the documented gene order (keeper, layer, row-major weights, biases).
 #include "trainer/policy_export.hpp"
 
-#include <algorithm>
 #include <stdexcept>
 #include <string>
 
@@ -19,8 +18,8 @@ keepaway::InputScaling trainer_input_scaling(const GenomeLayout& layout) {
 
 namespace {
 
-/// The one layer of a tied-pass network from the genes at `g`: the hold row, the pass weights on each teammate's
-/// inputs (zero elsewhere), the hold bias (the pass biases 0).
+/// The one layer of a tied-pass network from the genes at `g`: the hold weights on the holder's inputs, the pass
+/// weights on each teammate's inputs, zero elsewhere; the hold bias (the pass biases 0).
 keepaway::DenseLayer tied_layer(const GenomeLayout& layout, const std::vector<double>& genes, std::size_t g) {
   const auto in = static_cast<std::size_t>(layout.inputs());
   keepaway::DenseLayer layer;
@@ -28,21 +27,22 @@ keepaway::DenseLayer tied_layer(const GenomeLayout& layout, const std::vector<do
   layer.outputs = layout.outputs();
   layer.weights.assign(in * static_cast<std::size_t>(layer.outputs), 0.0);
   layer.biases.assign(static_cast<std::size_t>(layer.outputs), 0.0);
-  std::copy_n(genes.begin() + static_cast<std::ptrdiff_t>(g), in, layer.weights.begin());
+  for (const int input : layout.holder_inputs()) layer.weights[static_cast<std::size_t>(input)] = genes[g++];
   for (int i = 2; i <= layout.keepers; ++i) {
     const std::vector<int> own = layout.teammate_inputs(i);
     for (std::size_t f = 0; f < own.size(); ++f) {
-      layer.weights[static_cast<std::size_t>(i - 1) * in + static_cast<std::size_t>(own[f])] = genes[g + in + f];
+      layer.weights[static_cast<std::size_t>(i - 1) * in + static_cast<std::size_t>(own[f])] = genes[g + f];
     }
   }
-  if (layout.biases) layer.biases[0] = genes[g + in + 4];
+  if (layout.biases) layer.biases[0] = genes[g + 4];
   return layer;
 }
 
 /// One keeper's genes read back from a tied-pass layer (the inverse of tied_layer).
 std::vector<double> tied_genes(const GenomeLayout& layout, const keepaway::DenseLayer& layer) {
   const auto in = static_cast<std::size_t>(layout.inputs());
-  std::vector<double> genes(layer.weights.begin(), layer.weights.begin() + static_cast<std::ptrdiff_t>(in));
+  std::vector<double> genes;
+  for (const int input : layout.holder_inputs()) genes.push_back(layer.weights[static_cast<std::size_t>(input)]);
   for (const int input : layout.teammate_inputs(2))
     genes.push_back(layer.weights[in + static_cast<std::size_t>(input)]);
   if (layout.biases) genes.push_back(layer.biases[0]);
@@ -114,8 +114,9 @@ Genome policy_to_genome(const GenomeLayout& layout, const keepaway::PolicyFile& 
       const keepaway::DenseLayer again = tied_layer(layout, genes, 0);
       if (again.weights != block->layers.front().weights || again.biases != block->layers.front().biases) {
         throw std::invalid_argument("keeper " + std::to_string(k) +
-                                    "'s network is not a tied-pass one (pass rows weighing each teammate's own "
-                                    "inputs alike, zero elsewhere, only the hold bias)");
+                                    "'s network is not a tied-pass one (the hold row on the holder's inputs, pass "
+                                    "rows weighing each teammate's own inputs alike, zero elsewhere, only the hold "
+                                    "bias)");
       }
     } else {
       for (const keepaway::DenseLayer& layer : block->layers) {

@@ -108,40 +108,44 @@ TEST(PolicyExport, TiedPassesWeighEachTeammatesOwnInputsAlike) {
   GenomeLayout layout;
   layout.biases = true;
   layout.tied_passes = true;
-  ASSERT_EQ(layout.genes_per_keeper(), 18u);  // 13 hold weights, 4 pass weights, the hold bias
-  ASSERT_EQ(layout.gene_count(), 54u);
-  EXPECT_EQ(layout.teammate_inputs(2), (std::vector<int>{1, 5, 9, 11}));  // FORMAT.md's groups 2, 4, 6, 7
+  EXPECT_EQ(layout.holder_inputs(), (std::vector<int>{0, 3, 4, 7, 8}));   // FORMAT.md's groups 1, 3, 5
+  EXPECT_EQ(layout.teammate_inputs(2), (std::vector<int>{1, 5, 9, 11}));  // groups 2, 4, 6, 7
   EXPECT_EQ(layout.teammate_inputs(3), (std::vector<int>{2, 6, 10, 12}));
-  const Genome g = numbered(54);
+  ASSERT_EQ(layout.genes_per_keeper(), 10u);  // 5 hold weights, 4 pass weights, the hold bias
+  ASSERT_EQ(layout.gene_count(), 30u);
+  const Genome g = numbered(30);
   const keepaway::PolicyFile p = genome_to_policy(layout, g);
-  const auto& k2 = p.block_for(2)->layers.at(0);  // genes 18..35
-  for (int in = 0; in < 13; ++in) EXPECT_DOUBLE_EQ(k2.weights.at(in), (18 + in) / 1000.0) << "hold row, input " << in;
+  const auto& k2 = p.block_for(2)->layers.at(0);  // genes 10..19
+  const std::vector<int> hold{0, 3, 4, 7, 8};
   const std::vector<int> to_k2{1, 5, 9, 11};
   const std::vector<int> to_k3{2, 6, 10, 12};
+  const auto gene_at = [](const std::vector<int>& inputs, int in, int first) {
+    const auto f = std::find(inputs.begin(), inputs.end(), in);
+    return f == inputs.end() ? 0.0 : static_cast<double>(first + (f - inputs.begin())) / 1000.0;
+  };
   for (int in = 0; in < 13; ++in) {
-    const auto f2 = std::find(to_k2.begin(), to_k2.end(), in);
-    const auto f3 = std::find(to_k3.begin(), to_k3.end(), in);
-    EXPECT_DOUBLE_EQ(k2.weights.at(13 + in), f2 == to_k2.end() ? 0.0 : (18 + 13 + (f2 - to_k2.begin())) / 1000.0)
-        << "pass to K2, input " << in;
-    EXPECT_DOUBLE_EQ(k2.weights.at(26 + in), f3 == to_k3.end() ? 0.0 : (18 + 13 + (f3 - to_k3.begin())) / 1000.0)
-        << "pass to K3, input " << in;
+    EXPECT_DOUBLE_EQ(k2.weights.at(in), gene_at(hold, in, 10)) << "hold, input " << in;
+    EXPECT_DOUBLE_EQ(k2.weights.at(13 + in), gene_at(to_k2, in, 15)) << "pass to K2, input " << in;
+    EXPECT_DOUBLE_EQ(k2.weights.at(26 + in), gene_at(to_k3, in, 15)) << "pass to K3, input " << in;
   }
-  EXPECT_EQ(k2.biases, (std::vector<double>{35 / 1000.0, 0.0, 0.0}));
+  EXPECT_EQ(k2.biases, (std::vector<double>{19 / 1000.0, 0.0, 0.0}));
   EXPECT_EQ(policy_to_genome(layout, p), g);
 
-  // A network whose pass rows are not tied is refused, naming the keeper.
+  // A network that is not of this shape is refused, naming the keeper.
   keepaway::PolicyFile untied = p;
   untied.blocks.at(2).layers.at(0).weights.at(26 + 0) = 0.5;
   try {
     (void)policy_to_genome(layout, untied);
     ADD_FAILURE() << "an untied network was read as a tied one";
   } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("keeper 3"), std::string::npos) << e.what();
     EXPECT_NE(std::string(e.what()).find("tied-pass"), std::string::npos) << e.what();
   }
-  // 4v3: 19 inputs; K4's inputs are the third of each teammate group.
+  // 4v3: 19 inputs; K4's inputs are the third of each teammate group, the holder has 1 + 2 x 3.
   GenomeLayout four{4, 3, {}, false, true, true};
   EXPECT_EQ(four.teammate_inputs(4), (std::vector<int>{3, 9, 15, 18}));
-  EXPECT_EQ(four.gene_count(), 19u + 4u);
+  EXPECT_EQ(four.holder_inputs(), (std::vector<int>{0, 4, 5, 6, 10, 11, 12}));
+  EXPECT_EQ(four.gene_count(), 7u + 4u);
 }
 
 }  // namespace
