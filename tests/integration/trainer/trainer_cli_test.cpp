@@ -183,6 +183,66 @@ TEST_F(TrainerCli, ASharedNetworkRunWritesOneNetworkForEveryKeeper) {
   EXPECT_NE(output().find("not one shared network"), std::string::npos) << output();
 }
 
+TEST_F(TrainerCli, ATiedPassRunWithAFallingFloorResumesAndStartsAnother) {
+  const fs::path out = root_ / "tied";
+  const std::vector<std::string> common{"--seed",
+                                        "7",
+                                        "--biases",
+                                        "--shared-network",
+                                        "--tied-passes",
+                                        "--cem-elite",
+                                        "2",
+                                        "--cem-sigma-floor",
+                                        "1",
+                                        "--cem-sigma-floor-end",
+                                        "0.1",
+                                        "--gene-min",
+                                        "-10",
+                                        "--gene-max",
+                                        "10",
+                                        "--population",
+                                        "4",
+                                        "--generations",
+                                        "2",
+                                        "--nb",
+                                        "2",
+                                        "--nd",
+                                        "1",
+                                        "--na",
+                                        "2",
+                                        "--best-list",
+                                        "2",
+                                        "--jobs",
+                                        "2",
+                                        "--plot-script",
+                                        ""};
+  std::vector<std::string> args{"--out", out.string(), "--stop-after-generation", "1"};
+  args.insert(args.end(), common.begin(), common.end());
+  ASSERT_EQ(run(args), 0) << output();
+  const auto checkpoint = nlohmann::json::parse(slurp(out / "checkpoint.json"));
+  EXPECT_EQ(checkpoint.at("ga").at("tied-passes"), true) << checkpoint.at("ga").dump();
+  EXPECT_EQ(checkpoint.at("ga").at("cem-sigma-floor-end"), 0.1) << checkpoint.at("ga").dump();
+  ASSERT_EQ(run({"--resume", out.string(), "--jobs", "1"}), 0) << output();
+  const keepaway::PolicyFile policy = keepaway::load_policy_file(out / "best_policy.json");
+  const auto& w = policy.block_for(2)->layers.at(0).weights;  // rows of 13: hold, pass to K2, pass to K3
+  for (const auto& [k2, k3] : {std::pair{1, 2}, std::pair{5, 6}, std::pair{9, 10}, std::pair{11, 12}}) {
+    EXPECT_EQ(w.at(13 + k2), w.at(26 + k3)) << "the pass rows weigh K2's and K3's own inputs alike";
+    EXPECT_EQ(w.at(26 + k2), 0.0);
+    EXPECT_EQ(w.at(k2), 0.0) << "the hold row ignores the teammates' inputs";
+  }
+  EXPECT_EQ(policy.block_for(1)->layers.at(0).biases.at(1), 0.0);
+
+  // The result starts another tied run; a network that is not tied cannot, and the message says why.
+  args = {"--out", (root_ / "again").string(), "--init-policy", (out / "best_policy.json").string()};
+  args.insert(args.end(), common.begin(), common.end());
+  EXPECT_EQ(run(args), 0) << output();
+  args = {"--out", (root_ / "untied").string(), "--init-policy",
+          KA_TRAINER_TEST_DIR "/../../policies/evolved_3v2.json"};
+  args.insert(args.end(), common.begin(), common.end());
+  EXPECT_EQ(run(args), 2);
+  EXPECT_NE(output().find("not a tied-pass one"), std::string::npos) << output();
+}
+
 TEST_F(TrainerCli, EndToEndWithAFakeServer) {
   const fs::path out = root_ / "run";
   ASSERT_EQ(run(fake_server_run(out, "ok")), 0) << output();
