@@ -103,6 +103,16 @@ class TrainerCli : public ::testing::Test {
             "--plot-script",
             KA_PLOT_SCRIPT};
   }
+  /// The schedule of a short run: population 4, 2 generations, N_B 2, N_D 1, N_A 2, best list 2, 2 jobs.
+  static std::vector<std::string> short_run() {
+    return {"--population", "4", "--generations", "2", "--nb",   "2", "--nd", "1",
+            "--na",         "2", "--best-list",   "2", "--jobs", "2"};
+  }
+  /// `a` followed by `b`.
+  static std::vector<std::string> join(std::vector<std::string> a, const std::vector<std::string>& b) {
+    a.insert(a.end(), b.begin(), b.end());
+    return a;
+  }
   fs::path root_;
 };
 
@@ -185,37 +195,10 @@ TEST_F(TrainerCli, ASharedNetworkRunWritesOneNetworkForEveryKeeper) {
 
 TEST_F(TrainerCli, ATiedPassRunWithAFallingFloorResumesAndStartsAnother) {
   const fs::path out = root_ / "tied";
-  const std::vector<std::string> common{"--seed",
-                                        "7",
-                                        "--biases",
-                                        "--shared-network",
-                                        "--tied-passes",
-                                        "--cem-elite",
-                                        "2",
-                                        "--cem-sigma-floor",
-                                        "1",
-                                        "--cem-sigma-floor-end",
-                                        "0.1",
-                                        "--gene-min",
-                                        "-10",
-                                        "--gene-max",
-                                        "10",
-                                        "--population",
-                                        "4",
-                                        "--generations",
-                                        "2",
-                                        "--nb",
-                                        "2",
-                                        "--nd",
-                                        "1",
-                                        "--na",
-                                        "2",
-                                        "--best-list",
-                                        "2",
-                                        "--jobs",
-                                        "2",
-                                        "--plot-script",
-                                        ""};
+  const std::vector<std::string> common =
+      join({"--seed", "7", "--biases", "--shared-network", "--tied-passes", "--cem-elite", "2", "--cem-sigma-floor",
+            "1", "--cem-sigma-floor-end", "0.1", "--gene-min", "-10", "--gene-max", "10", "--plot-script", ""},
+           short_run());
   std::vector<std::string> args{"--out", out.string(), "--stop-after-generation", "1"};
   args.insert(args.end(), common.begin(), common.end());
   ASSERT_EQ(run(args), 0) << output();
@@ -341,44 +324,29 @@ TEST_F(TrainerCli, ShortRunOnRcssserverCheckpointsAndResumes) {
   const char* rcss = std::getenv("RCSSSERVER");
   if (rcss == nullptr || *rcss == '\0') GTEST_SKIP() << "RCSSSERVER is not set: no real rcssserver to train on";
   const fs::path out = root_ / "run";
-  ASSERT_EQ(run({"--out",
-                 out.string(),
-                 "--evaluator",
-                 "process",
-                 "--rcssserver",
-                 "--server-cmd",
-                 rcss,
-                 "--seed",
-                 "5",
-                 "--population",
-                 "4",
-                 "--generations",
-                 "2",
-                 "--nb",
-                 "2",
-                 "--nd",
-                 "1",
-                 "--na",
-                 "2",
-                 "--best-list",
-                 "2",
-                 "--jobs",
-                 "2",
-                 "--match-timeout",
-                 "60",
-                 "--stop-after-generation",
-                 "1",
-                 "--final-episodes",
-                 "6",
-                 "--final-matches",
-                 "1",
-                 "--final-rcssserver",
-                 rcss,
-                 "--plot-script",
-                 KA_PLOT_SCRIPT},
-                "part"),
-            0)
-      << output("part");
+  const std::vector<std::string> part = join({"--out",
+                                              out.string(),
+                                              "--evaluator",
+                                              "process",
+                                              "--rcssserver",
+                                              "--server-cmd",
+                                              rcss,
+                                              "--seed",
+                                              "5",
+                                              "--match-timeout",
+                                              "60",
+                                              "--stop-after-generation",
+                                              "1",
+                                              "--final-episodes",
+                                              "6",
+                                              "--final-matches",
+                                              "1",
+                                              "--final-rcssserver",
+                                              rcss,
+                                              "--plot-script",
+                                              KA_PLOT_SCRIPT},
+                                             short_run());
+  ASSERT_EQ(run(part, "part"), 0) << output("part");
   ASSERT_TRUE(fs::exists(out / "checkpoint.json"));
   EXPECT_FALSE(fs::exists(out / "result.json"));
   ASSERT_EQ(run({"--resume", out.string()}, "resume"), 0) << output("resume");
