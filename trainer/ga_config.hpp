@@ -58,7 +58,7 @@ struct GaConfig {
   /// constant (--cem-sigma-floor-end)
   std::optional<double> cem_sigma_floor_end;
   GeneBounds bounds{};    ///< every gene's interval (--gene-min, --gene-max)
-  GenomeLayout layout{};  ///< network shape (--keepers, --takers, --hidden, --biases)
+  GenomeLayout layout{};  ///< network shape (--keepers, --takers, --hidden, --biases, --shared-network, --tied-passes)
   bool operator==(const GaConfig&) const = default;
 
   /// Throws std::invalid_argument naming the flag, the value and the allowed range for the first bad field.
