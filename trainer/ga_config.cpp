@@ -41,6 +41,10 @@ void GaConfig::validate() const {
   require(elite >= 0 && elite <= best_list_size && elite < population, "elite", elite,
           "0..best-list and below population");
   require(std::isfinite(init_sigma) && init_sigma > 0.0, "init-sigma", init_sigma, "> 0");
+  require(screen == 0 || (screen > population && screen <= 1000000), "screen", screen,
+          "0 (none) or above --population, up to 1000000");
+  require(screen_episodes >= 1 && screen_episodes <= 1000000, "screen-episodes", screen_episodes, "1..1000000");
+  require(screen == 0 || init_genes.empty(), "screen", screen, "0 with --init-policy (it screens random genes)");
   require(episodes_per_match >= 0 && episodes_per_match <= 1000000, "episodes-per-match", episodes_per_match,
           "0..1000000 (0: one match per evaluation)");
   require(init_genes.empty() || init_genes.size() == layout.gene_count(), "init-policy", init_genes.size(),
@@ -88,6 +92,10 @@ nlohmann::json to_json(const GaConfig& c) {
                    {"tied-passes", c.layout.tied_passes}};
   // Written only when set, so the checkpoints of runs without a schedule read as before.
   if (c.cem_sigma_floor_end) j["cem-sigma-floor-end"] = *c.cem_sigma_floor_end;
+  if (c.screen > 0) {
+    j["screen"] = c.screen;
+    j["screen-episodes"] = c.screen_episodes;
+  }
   return j;
 }
 
@@ -139,6 +147,10 @@ GaConfig ga_config_from_json(const nlohmann::json& j, GaConfig c) {
         c.cem_sigma_floor = value.get<double>();
       else if (key == "cem-sigma-floor-end")
         c.cem_sigma_floor_end = value.is_null() ? std::nullopt : std::optional<double>(value.get<double>());
+      else if (key == "screen")
+        c.screen = value.get<int>();
+      else if (key == "screen-episodes")
+        c.screen_episodes = value.get<int>();
       else if (key == "gene-min")
         c.bounds.lo = value.get<double>();
       else if (key == "gene-max")

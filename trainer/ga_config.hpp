@@ -34,6 +34,12 @@ struct GaConfig {
   /// Individual 0 is the network itself, the others add Gaussian noise of `init_sigma` to every gene (--init-policy)
   std::vector<double> init_genes;
   double init_sigma = 0.1;  ///< (--init-sigma)
+  /// An extension: pre-evolution draws this many random chromosomes instead of `population` and races them down to
+  /// `population` by successive halving (0: none, the thesis). A rung measures every survivor on new episodes, pooled
+  /// with its earlier ones, and keeps the better half; the first rung plays `screen_episodes` each, every later one
+  /// twice the last. The survivors are then measured with N_B afresh, as the thesis's random population (--screen)
+  int screen = 0;
+  int screen_episodes = 2;  ///< (--screen-episodes)
   /// An extension: every evaluation of one batch (a generation, a re-measurement) uses the same seed, and the
   /// in-process evaluator pairs episodes, so chromosomes are compared on the same episodes (--common-seeds)
   bool common_seeds = false;

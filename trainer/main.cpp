@@ -116,6 +116,14 @@ int run_trainer(int argc, char** argv, trainer::mpi::MpiSession* mpi) {
                  "(same layout and input scaling as the trainer's; default: random genes)");
   app.add_option("--init-sigma", ga.init_sigma, "std. dev. of the noise added to --init-policy's genes")
       ->capture_default_str();
+  app.add_option("--screen", ga.screen,
+                 "an extension: pre-evolution draws this many random chromosomes and races them down to --population "
+                 "by successive halving (each rung new episodes, pooled; the better half goes on), then measures the "
+                 "survivors with N_B as usual (0: none, the thesis)")
+      ->capture_default_str();
+  app.add_option("--screen-episodes", ga.screen_episodes,
+                 "with --screen: episodes per chromosome in the first rung, doubling in every later one")
+      ->capture_default_str();
   app.add_option("--episodes-per-match", ga.episodes_per_match,
                  "an extension: play an evaluation as matches of at most this many episodes, each with its own seed "
                  "and so its own join gaps (0: one match per evaluation, the default)")

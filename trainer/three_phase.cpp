@@ -132,7 +132,8 @@ void ThreePhaseGa::pre_evolution_(GaState& state) {
   GenerationRow row;
   row.generation = 0;
   state.population.clear();
-  for (int i = 0; i < config_.population; ++i) {
+  const int drawn = config_.screen > 0 ? config_.screen : config_.population;
+  for (int i = 0; i < drawn; ++i) {
     Individual ind;
     ind.id = state.next_id++;
     ind.born = 0;
@@ -144,6 +145,7 @@ void ThreePhaseGa::pre_evolution_(GaState& state) {
     }
     state.population.push_back(std::move(ind));
   }
+  if (config_.screen > 0) screen_(state, row);
   std::vector<Individual*> all;
   for (Individual& ind : state.population) all.push_back(&ind);
   evaluate_(all, config_.episodes_best, "nb", state, row);
@@ -160,6 +162,35 @@ void ThreePhaseGa::pre_evolution_(GaState& state) {
   state.stall = 0;
   state.phase = config_.max_generations > 0 ? Phase::kEvolution : Phase::kPostEvolution;
   if (config_.max_generations == 0) state.stop_reason = "max generations";
+}
+
+void ThreePhaseGa::screen_(GaState& state, GenerationRow& row) {
+  int episodes = config_.screen_episodes;
+  for (int rung = 0;; ++rung) {
+    // Each rung's episodes are new; a survivor's fitness is the mean over all the episodes it has played.
+    std::vector<Individual> before = state.population;
+    std::vector<Individual*> all;
+    for (Individual& ind : state.population) all.push_back(&ind);
+    evaluate_(all, episodes, fmt::format("screen{}", rung).c_str(), state, row);
+    for (std::size_t i = 0; i < state.population.size(); ++i) {
+      Individual& ind = state.population[i];
+      const auto earlier = static_cast<double>(before[i].episodes);
+      const auto now = static_cast<double>(ind.episodes);
+      ind.fitness = (before[i].fitness * earlier + ind.fitness * now) / (earlier + now);
+      ind.episodes += before[i].episodes;
+    }
+    const std::size_t keep = std::max(static_cast<std::size_t>(config_.population), state.population.size() / 2);
+    const auto order = rank_by_fitness(state.population);
+    Population survivors;
+    survivors.reserve(keep);
+    for (std::size_t k = 0; k < keep; ++k) survivors.push_back(state.population[order[k]]);
+    log_->info("screening rung {}: {} chromosomes, {} episodes each ({} new), best {:.2f} s, mean {:.2f} s; {} go on",
+               rung, state.population.size(), state.population[order.front()].episodes, episodes,
+               state.population[order.front()].fitness, mean_fitness(state.population), keep);
+    state.population = std::move(survivors);
+    if (keep == static_cast<std::size_t>(config_.population)) return;
+    episodes *= 2;
+  }
 }
 
 void ThreePhaseGa::generation_(GaState& state) {

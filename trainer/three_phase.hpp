@@ -40,6 +40,8 @@ class ThreePhaseGa {
 
  private:
   void pre_evolution_(GaState& state);
+  /// --screen: races state.population (the drawn chromosomes) down to config.population by successive halving.
+  void screen_(GaState& state, GenerationRow& row);
   void generation_(GaState& state);
   void post_evolution_(GaState& state);
   /// Evaluates `inds` with `episodes` each, sets their fitness, counts into state and row.

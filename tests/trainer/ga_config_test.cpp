@@ -46,6 +46,13 @@ TEST(GaConfig, InvalidValuesNameTheFlag) {
       {[](GaConfig& c) { c.cem_elite = 51; }, "--cem-elite 51"},
       {[](GaConfig& c) { c.cem_sigma_floor = -0.5; }, "--cem-sigma-floor -0.5"},
       {[](GaConfig& c) { c.cem_sigma_floor_end = -0.1; }, "--cem-sigma-floor-end -0.1"},
+      {[](GaConfig& c) { c.screen = 50; }, "--screen 50"},
+      {[](GaConfig& c) { c.screen_episodes = 0; }, "--screen-episodes 0"},
+      {[](GaConfig& c) {
+         c.screen = 500;
+         c.init_genes.assign(117, 0.0);
+       },
+       "--screen 500"},
       {[](GaConfig& c) { c.bounds.hi = -2.0; }, "--gene-max -2"},
       {[](GaConfig& c) { c.layout.keepers = 1; }, "--keepers 1"},
       {[](GaConfig& c) { c.layout.takers = 0; }, "--takers 0"},
@@ -85,6 +92,10 @@ TEST(GaConfig, JsonRoundTripAndUnknownKeys) {
   EXPECT_EQ(ga_config_from_json(to_json(c)), c);
   EXPECT_FALSE(to_json(c).contains("cem-sigma-floor-end"));  // unset: a checkpoint reads as one written before it
   c.cem_sigma_floor_end = 0.05;
+  EXPECT_EQ(ga_config_from_json(to_json(c)), c);
+  EXPECT_FALSE(to_json(c).contains("screen"));
+  c.screen = 1000;
+  c.screen_episodes = 3;
   EXPECT_EQ(ga_config_from_json(to_json(c)), c);
   EXPECT_THROW(ga_config_from_json(nlohmann::json{{"mutation-distribution", "uniform"}}), std::invalid_argument);
   EXPECT_THROW(ga_config_from_json(nlohmann::json{{"popluation", 3}}), std::invalid_argument);

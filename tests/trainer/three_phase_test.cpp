@@ -7,6 +7,8 @@
 #include <spdlog/sinks/null_sink.h>
 #include <algorithm>
 #include <cmath>
+#include <map>
+#include <numeric>
 #include <set>
 
 #include "trainer/cross_entropy.hpp"
@@ -25,14 +27,21 @@ class RecordingEvaluator final : public Evaluator {
  public:
   std::vector<EvalResult> evaluate(std::span<const EvalRequest> requests) override {
     batches.emplace_back();
-    for (const auto& r : requests) batches.back().push_back({r.episodes, r.seed, r.label});
-    return fake.evaluate(requests);
+    std::vector<EvalResult> results = fake.evaluate(requests);
+    for (std::size_t i = 0; i < requests.size(); ++i) {
+      const auto& d = results[i].durations_s;
+      const double mean = d.empty() ? 0.0 : std::accumulate(d.begin(), d.end(), 0.0) / static_cast<double>(d.size());
+      batches.back().push_back({requests[i].episodes, requests[i].seed, requests[i].label, *requests[i].genome, mean});
+    }
+    return results;
   }
   std::string name() const override { return "recording"; }
   struct Seen {
     int episodes;
     std::uint64_t seed;
     std::string label;
+    Genome genome;  ///< a copy: the population it came from is gone by the time tests look
+    double mean;    ///< of the durations returned
   };
   std::vector<std::vector<Seen>> batches;
   FakeEvaluator fake;
@@ -71,6 +80,52 @@ TEST(ThreePhaseGa, PreEvolutionMeasuresEveryoneWithNbAndSeedsTheBestList) {
   EXPECT_EQ(s.history[0].episodes, 60);
   EXPECT_DOUBLE_EQ(s.history[0].best_list_max, s.population[order[0]].fitness);
   EXPECT_DOUBLE_EQ(s.history[0].best_list_min, s.population[order[2]].fitness);
+}
+
+TEST(ThreePhaseGa, ScreeningRacesTheDrawnChromosomesDownByHalvingOnPooledEpisodes) {
+  GaConfig c = small_config();
+  c.screen = 50;
+  c.screen_episodes = 2;
+  RecordingEvaluator ev;
+  ThreePhaseGa ga(c, ev, quiet());
+  GaState s = ga.initial_state();
+  ga.step(s);
+  // 50 on 2 episodes, the better 25 on 4 more, the better 12 (--population) on N_B = 5 afresh.
+  ASSERT_EQ(ev.batches.size(), 3u);
+  ASSERT_EQ(ev.batches[0].size(), 50u);
+  ASSERT_EQ(ev.batches[1].size(), 25u);
+  ASSERT_EQ(ev.batches[2].size(), 12u);
+  EXPECT_EQ(ev.batches[0][0].label, "g0-id1-screen0");
+  for (const auto& [batch, episodes] : {std::pair{0, 2}, std::pair{1, 4}, std::pair{2, 5}}) {
+    for (const auto& r : ev.batches[static_cast<std::size_t>(batch)]) EXPECT_EQ(r.episodes, episodes) << r.label;
+  }
+  // Each rung keeps the best by the mean over all the episodes played so far.
+  std::map<std::vector<double>, double> first;
+  for (const auto& r : ev.batches[0]) first[r.genome.genes] = r.mean;
+  std::vector<double> rung0;
+  for (const auto& [genes, mean] : first) rung0.push_back(mean);
+  std::sort(rung0.rbegin(), rung0.rend());
+  std::vector<std::pair<double, std::vector<double>>> pooled;
+  for (const auto& r : ev.batches[1]) {
+    ASSERT_TRUE(first.contains(r.genome.genes));
+    EXPECT_GE(first[r.genome.genes], rung0[24]);
+    pooled.emplace_back((2.0 * first[r.genome.genes] + 4.0 * r.mean) / 6.0, r.genome.genes);
+  }
+  std::sort(pooled.rbegin(), pooled.rend());
+  std::set<std::vector<double>> expected;
+  for (std::size_t k = 0; k < 12; ++k) expected.insert(pooled[k].second);
+  std::set<std::vector<double>> kept;
+  for (const auto& ind : s.population) kept.insert(ind.genome.genes);
+  EXPECT_EQ(kept, expected);
+  for (const auto& ind : s.population) EXPECT_EQ(ind.episodes, 5);  // the best list starts from fresh N_B means
+  EXPECT_EQ(s.history[0].evaluations, 87);
+  EXPECT_EQ(s.history[0].episodes, 50 * 2 + 25 * 4 + 12 * 5);
+  // On the fake landscape the survivors are better than the chromosomes drawn.
+  double drawn = 0.0;
+  for (const auto& r : ev.batches[0]) drawn += ev.fake.expected_duration_s(r.genome) / 50.0;
+  double survivors = 0.0;
+  for (const auto& ind : s.population) survivors += ev.fake.expected_duration_s(ind.genome) / 12.0;
+  EXPECT_GT(survivors, drawn);
 }
 
 TEST(ThreePhaseGa, GenerationMeasuresWithNdAndReMeasuresOnlyCandidatesWithNb) {
