@@ -92,6 +92,7 @@ nlohmann::json to_json(const GaConfig& c) {
                    {"tied-passes", c.layout.tied_passes}};
   // Written only when set, so the checkpoints of runs without a schedule read as before.
   if (c.cem_sigma_floor_end) j["cem-sigma-floor-end"] = *c.cem_sigma_floor_end;
+  if (c.remeasure_best_list) j["remeasure-best-list"] = true;
   if (c.screen > 0) {
     j["screen"] = c.screen;
     j["screen-episodes"] = c.screen_episodes;
@@ -147,6 +148,8 @@ GaConfig ga_config_from_json(const nlohmann::json& j, GaConfig c) {
         c.cem_sigma_floor = value.get<double>();
       else if (key == "cem-sigma-floor-end")
         c.cem_sigma_floor_end = value.is_null() ? std::nullopt : std::optional<double>(value.get<double>());
+      else if (key == "remeasure-best-list")
+        c.remeasure_best_list = value.get<bool>();
       else if (key == "screen")
         c.screen = value.get<int>();
       else if (key == "screen-episodes")

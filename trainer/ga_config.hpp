@@ -40,6 +40,11 @@ struct GaConfig {
   /// twice the last. The survivors are then measured with N_B afresh, as the thesis's random population (--screen)
   int screen = 0;
   int screen_episodes = 2;  ///< (--screen-episodes)
+  /// An extension: every generation, each best-list member is measured again with N_B new episodes, pooled with its
+  /// earlier ones, before the generation's candidates are offered; a member that entered on a lucky N_B mean falls
+  /// back towards its true one and makes room (false: a member keeps its first measurement, the thesis)
+  /// (--remeasure-best-list)
+  bool remeasure_best_list = false;
   /// An extension: every evaluation of one batch (a generation, a re-measurement) uses the same seed, and the
   /// in-process evaluator pairs episodes, so chromosomes are compared on the same episodes (--common-seeds)
   bool common_seeds = false;

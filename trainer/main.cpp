@@ -116,6 +116,10 @@ int run_trainer(int argc, char** argv, trainer::mpi::MpiSession* mpi) {
                  "(same layout and input scaling as the trainer's; default: random genes)");
   app.add_option("--init-sigma", ga.init_sigma, "std. dev. of the noise added to --init-policy's genes")
       ->capture_default_str();
+  app.add_flag("--remeasure-best-list", ga.remeasure_best_list,
+               "an extension: every generation, measure each best-list member again with N_B new episodes, pooled "
+               "with its earlier ones, so a member that entered on a lucky mean falls back and makes room (default: "
+               "a member keeps its first measurement, the thesis)");
   app.add_option("--screen", ga.screen,
                  "an extension: pre-evolution draws this many random chromosomes and races them down to --population "
                  "by successive halving (each rung new episodes, pooled; the better half goes on), then measures the "

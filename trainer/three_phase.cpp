@@ -205,6 +205,13 @@ void ThreePhaseGa::generation_(GaState& state) {
   BestList list(static_cast<std::size_t>(config_.best_list_size));
   list.assign(state.best_list);
   const double before_max = list.max_fitness();
+  if (config_.remeasure_best_list) {
+    std::vector<Individual> members = list.items();
+    std::vector<Individual*> ptrs;
+    for (Individual& m : members) ptrs.push_back(&m);
+    evaluate_(ptrs, config_.episodes_best, "nb-again", state, row);
+    for (const Individual& m : members) list.offer(m);  // the same id: pooled with its earlier episodes
+  }
   // The k best of the generation that beat the list's minimum are re-measured with N_B episodes.
   std::vector<Individual> candidates;
   for (const std::size_t i : rank_by_fitness(state.population)) {

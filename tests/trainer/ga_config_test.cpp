@@ -97,6 +97,9 @@ TEST(GaConfig, JsonRoundTripAndUnknownKeys) {
   c.screen = 1000;
   c.screen_episodes = 3;
   EXPECT_EQ(ga_config_from_json(to_json(c)), c);
+  EXPECT_FALSE(to_json(c).contains("remeasure-best-list"));
+  c.remeasure_best_list = true;
+  EXPECT_EQ(ga_config_from_json(to_json(c)), c);
   EXPECT_THROW(ga_config_from_json(nlohmann::json{{"mutation-distribution", "uniform"}}), std::invalid_argument);
   EXPECT_THROW(ga_config_from_json(nlohmann::json{{"popluation", 3}}), std::invalid_argument);
   EXPECT_THROW(ga_config_from_json(nlohmann::json{{"population", "many"}}), std::invalid_argument);

@@ -152,6 +152,46 @@ TEST(ThreePhaseGa, GenerationMeasuresWithNdAndReMeasuresOnlyCandidatesWithNb) {
   EXPECT_GE(s.best_list.back().fitness, min_before);
 }
 
+TEST(ThreePhaseGa, RemeasuredBestListMembersPoolTheirEpisodesBeforeCandidatesAreOffered) {
+  GaConfig c = small_config();
+  c.remeasure_best_list = true;
+  RecordingEvaluator ev;
+  ThreePhaseGa ga(c, ev, quiet());
+  GaState s = ga.initial_state();
+  ga.step(s);
+  const std::vector<Individual> before = s.best_list;
+  ga.step(s);
+  // The generation on N_D, then the 3 members on N_B again, then the candidates that beat the pooled list's minimum.
+  ASSERT_GE(ev.batches.size(), 2u);
+  ASSERT_EQ(ev.batches[1].size(), 12u);
+  ASSERT_GE(ev.batches.size(), 3u);
+  ASSERT_EQ(ev.batches[2].size(), 3u);
+  BestList pooled(3);
+  for (std::size_t i = 0; i < 3; ++i) {
+    const auto& r = ev.batches[2][i];
+    EXPECT_EQ(r.label, "g1-id" + std::to_string(before[i].id) + "-nb-again");
+    EXPECT_EQ(r.episodes, 5);
+    EXPECT_EQ(r.genome.genes, before[i].genome.genes);
+    Individual m = before[i];
+    m.fitness = (before[i].fitness + r.mean) / 2.0;  // 5 episodes then 5 more
+    m.episodes = 10;
+    pooled.offer(m);
+  }
+  std::size_t beat = 0;
+  for (const auto& ind : s.population) beat += pooled.beats_minimum(ind.fitness) ? 1 : 0;
+  const std::size_t offered = ev.batches.size() == 4 ? ev.batches[3].size() : 0;
+  EXPECT_EQ(offered, std::min<std::size_t>(beat, 3));
+  // Every member still in the list carries its pooled mean over 10 episodes.
+  for (const auto& b : s.best_list) {
+    for (const auto& p : pooled.items()) {
+      if (p.id != b.id) continue;
+      EXPECT_EQ(b.episodes, 10);
+      EXPECT_DOUBLE_EQ(b.fitness, p.fitness);
+    }
+  }
+  EXPECT_EQ(s.history.back().episodes, static_cast<std::int64_t>(24 + 15 + 5 * offered));
+}
+
 TEST(ThreePhaseGa, RunsToMaxGenerationsThenPostEvolutionWithNa) {
   RecordingEvaluator ev;
   ThreePhaseGa ga(small_config(), ev, quiet());
