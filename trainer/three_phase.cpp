@@ -208,6 +208,7 @@ void ThreePhaseGa::generation_(GaState& state) {
   if (config_.remeasure_best_list) {
     std::vector<Individual> members = list.items();
     std::vector<Individual*> ptrs;
+    ptrs.reserve(members.size());
     for (Individual& m : members) ptrs.push_back(&m);
     evaluate_(ptrs, config_.episodes_best, "nb-again", state, row);
     for (const Individual& m : members) list.offer(m);  // the same id: pooled with its earlier episodes
