@@ -34,9 +34,7 @@ bool BestList::offer(const Individual& ind) {
   // An elite measured again is the same chromosome: pool the measurements (episode-weighted) instead of a clone.
   const auto same = std::find_if(items_.begin(), items_.end(), [&](const Individual& x) { return x.id == ind.id; });
   if (same != items_.end()) {
-    const double n = static_cast<double>(same->episodes) + static_cast<double>(ind.episodes);
-    if (n > 0.0) same->fitness = (same->fitness * same->episodes + ind.fitness * ind.episodes) / n;
-    same->episodes += ind.episodes;
+    pool_measurement(*same, ind.fitness, ind.episodes);
     sort_();
     return true;
   }

@@ -16,6 +16,12 @@ std::vector<std::size_t> rank_by_fitness(const Population& pop) {
   return order;
 }
 
+void pool_measurement(Individual& into, double fitness, int episodes) {
+  const double n = static_cast<double>(into.episodes) + static_cast<double>(episodes);
+  if (n > 0.0) into.fitness = (into.fitness * into.episodes + fitness * episodes) / n;
+  into.episodes += episodes;
+}
+
 double mean_fitness(const Population& pop) {
   if (pop.empty()) return 0.0;
   double sum = 0.0;

@@ -24,6 +24,9 @@ using Population = std::vector<Individual>;
 /// Indices of `pop` ordered by fitness, best first; ties by lower id first (deterministic).
 std::vector<std::size_t> rank_by_fitness(const Population& pop);
 
+/// Adds a further measurement of the same chromosome: `into`'s fitness becomes the episode-weighted mean of both.
+void pool_measurement(Individual& into, double fitness, int episodes);
+
 /// Mean fitness of `pop`, s (0 when empty).
 double mean_fitness(const Population& pop);
 

@@ -168,16 +168,13 @@ void ThreePhaseGa::screen_(GaState& state, GenerationRow& row) {
   int episodes = config_.screen_episodes;
   for (int rung = 0;; ++rung) {
     // Each rung's episodes are new; a survivor's fitness is the mean over all the episodes it has played.
-    std::vector<Individual> before = state.population;
+    Population measured = state.population;
     std::vector<Individual*> all;
-    for (Individual& ind : state.population) all.push_back(&ind);
+    all.reserve(measured.size());
+    for (Individual& ind : measured) all.push_back(&ind);
     evaluate_(all, episodes, fmt::format("screen{}", rung).c_str(), state, row);
-    for (std::size_t i = 0; i < state.population.size(); ++i) {
-      Individual& ind = state.population[i];
-      const auto earlier = static_cast<double>(before[i].episodes);
-      const auto now = static_cast<double>(ind.episodes);
-      ind.fitness = (before[i].fitness * earlier + ind.fitness * now) / (earlier + now);
-      ind.episodes += before[i].episodes;
+    for (std::size_t i = 0; i < measured.size(); ++i) {
+      pool_measurement(state.population[i], measured[i].fitness, measured[i].episodes);
     }
     const std::size_t keep = std::max(static_cast<std::size_t>(config_.population), state.population.size() / 2);
     const auto order = rank_by_fitness(state.population);
