@@ -45,6 +45,9 @@ void GaConfig::validate() const {
           "0 (none) or above --population, up to 1000000");
   require(screen_episodes >= 1 && screen_episodes <= 1000000, "screen-episodes", screen_episodes, "1..1000000");
   require(screen == 0 || init_genes.empty(), "screen", screen, "0 with --init-policy (it screens random genes)");
+  require(race_episodes >= 0 && race_episodes <= 1000000, "race-episodes", race_episodes, "0 (none) or 1..1000000");
+  require(race_episodes == 0 || static_cast<std::size_t>(population) >= 2 * race_keep(), "race-episodes", race_episodes,
+          "0 unless --population is at least twice max(--cem-elite, --best-list), so that a rung can halve");
   require(episodes_per_match >= 0 && episodes_per_match <= 1000000, "episodes-per-match", episodes_per_match,
           "0..1000000 (0: one match per evaluation)");
   require(init_genes.empty() || init_genes.size() == layout.gene_count(), "init-policy", init_genes.size(),
@@ -97,6 +100,7 @@ nlohmann::json to_json(const GaConfig& c) {
     j["screen"] = c.screen;
     j["screen-episodes"] = c.screen_episodes;
   }
+  if (c.race_episodes > 0) j["race-episodes"] = c.race_episodes;
   return j;
 }
 
@@ -154,6 +158,8 @@ GaConfig ga_config_from_json(const nlohmann::json& j, GaConfig c) {
         c.screen = value.get<int>();
       else if (key == "screen-episodes")
         c.screen_episodes = value.get<int>();
+      else if (key == "race-episodes")
+        c.race_episodes = value.get<int>();
       else if (key == "gene-min")
         c.bounds.lo = value.get<double>();
       else if (key == "gene-max")

@@ -1,6 +1,8 @@
 // GaConfig: every parameter of the three-phase GA (thesis defaults), validation with clear messages, JSON form.
 #pragma once
 
+#include <algorithm>
+#include <cstddef>
 #include <cstdint>
 #include <optional>
 #include <vector>
@@ -40,6 +42,10 @@ struct GaConfig {
   /// twice the last. The survivors are then measured with N_B afresh, as the thesis's random population (--screen)
   int screen = 0;
   int screen_episodes = 2;  ///< (--screen-episodes)
+  /// An extension: each generation races its chromosomes instead of measuring every one with N_D: all play this many
+  /// episodes, the better half twice as many new ones (pooled), and so on until max(cem_elite, best_list_size) are
+  /// left; a chromosome ranks by how far it got, then by its mean (0: N_D each, the thesis) (--race-episodes)
+  int race_episodes = 0;
   /// An extension: every generation, each best-list member is measured again with N_B new episodes, pooled with its
   /// earlier ones, before the generation's candidates are offered; a member that entered on a lucky N_B mean falls
   /// back towards its true one and makes room (false: a member keeps its first measurement, the thesis)
@@ -72,6 +78,8 @@ struct GaConfig {
   GenomeLayout layout{};  ///< network shape (--keepers, --takers, --hidden, --biases, --shared-network, --tied-passes)
   bool operator==(const GaConfig&) const = default;
 
+  /// With race_episodes: how many chromosomes a generation's race ends with.
+  std::size_t race_keep() const { return static_cast<std::size_t>(std::max(cem_elite, best_list_size)); }
   /// Throws std::invalid_argument naming the flag, the value and the allowed range for the first bad field.
   void validate() const;
 };

@@ -128,6 +128,11 @@ int run_trainer(int argc, char** argv, trainer::mpi::MpiSession* mpi) {
   app.add_option("--screen-episodes", ga.screen_episodes,
                  "with --screen: episodes per chromosome in the first rung, doubling in every later one")
       ->capture_default_str();
+  app.add_option("--race-episodes", ga.race_episodes,
+                 "an extension: each generation races its chromosomes instead of giving each N_D episodes: all play "
+                 "this many, the better half twice as many new ones (pooled), and so on down to max(--cem-elite, "
+                 "--best-list); ranked by how far they got, then by mean (0: N_D each, the thesis)")
+      ->capture_default_str();
   app.add_option("--episodes-per-match", ga.episodes_per_match,
                  "an extension: play an evaluation as matches of at most this many episodes, each with its own seed "
                  "and so its own join gaps (0: one match per evaluation, the default)")

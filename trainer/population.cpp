@@ -10,6 +10,7 @@ std::vector<std::size_t> rank_by_fitness(const Population& pop) {
   std::vector<std::size_t> order(pop.size());
   std::iota(order.begin(), order.end(), std::size_t{0});
   std::stable_sort(order.begin(), order.end(), [&pop](std::size_t a, std::size_t b) {
+    if (pop[a].episodes != pop[b].episodes) return pop[a].episodes > pop[b].episodes;
     if (pop[a].fitness != pop[b].fitness) return pop[a].fitness > pop[b].fitness;
     return pop[a].id < pop[b].id;
   });

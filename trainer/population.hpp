@@ -21,7 +21,9 @@ struct Individual {
 /// The chromosomes of one generation.
 using Population = std::vector<Individual>;
 
-/// Indices of `pop` ordered by fitness, best first; ties by lower id first (deterministic).
+/// Indices of `pop` best first: more episodes first (in a race, those that got further; otherwise all are equal),
+/// then higher fitness, then lower id (deterministic). Means over different episodes are not compared: with common
+/// seeds a survivor's later episodes may be harder ones.
 std::vector<std::size_t> rank_by_fitness(const Population& pop);
 
 /// Adds a further measurement of the same chromosome: `into`'s fitness becomes the episode-weighted mean of both.

@@ -3,6 +3,8 @@
 #include "trainer/three_phase.hpp"
 
 #include <algorithm>
+#include <cstddef>
+#include <numeric>
 #include <stdexcept>
 #include <string>
 
@@ -165,27 +167,48 @@ void ThreePhaseGa::pre_evolution_(GaState& state) {
 }
 
 void ThreePhaseGa::screen_(GaState& state, GenerationRow& row) {
-  int episodes = config_.screen_episodes;
+  const auto keep = static_cast<std::size_t>(config_.population);
+  race_(state, row, config_.screen_episodes, keep, "screen", spdlog::level::info);
+  Population survivors;
+  survivors.reserve(keep);
+  for (const std::size_t i : rank_by_fitness(state.population)) {
+    if (survivors.size() == keep) break;
+    survivors.push_back(state.population[i]);
+  }
+  state.population = std::move(survivors);
+}
+
+void ThreePhaseGa::race_(GaState& state, GenerationRow& row, int episodes, std::size_t keep, const std::string& tag,
+                         spdlog::level::level_enum level) {
+  Population& pop = state.population;
+  for (Individual& ind : pop) {
+    ind.fitness = 0.0;
+    ind.episodes = 0;
+  }
+  keep = std::min(keep, pop.size());
+  std::vector<std::size_t> in(pop.size());
+  std::iota(in.begin(), in.end(), std::size_t{0});
   for (int rung = 0;; ++rung) {
-    // Each rung's episodes are new; a survivor's fitness is the mean over all the episodes it has played.
-    Population measured = state.population;
-    std::vector<Individual*> all;
-    all.reserve(measured.size());
-    for (Individual& ind : measured) all.push_back(&ind);
-    evaluate_(all, episodes, fmt::format("screen{}", rung).c_str(), state, row);
-    for (std::size_t i = 0; i < measured.size(); ++i) {
-      pool_measurement(state.population[i], measured[i].fitness, measured[i].episodes);
-    }
-    const std::size_t keep = std::max(static_cast<std::size_t>(config_.population), state.population.size() / 2);
-    const auto order = rank_by_fitness(state.population);
-    Population survivors;
-    survivors.reserve(keep);
-    for (std::size_t k = 0; k < keep; ++k) survivors.push_back(state.population[order[k]]);
-    log_->info("screening rung {}: {} chromosomes, {} episodes each ({} new), best {:.2f} s, mean {:.2f} s; {} go on",
-               rung, state.population.size(), state.population[order.front()].episodes, episodes,
-               state.population[order.front()].fitness, mean_fitness(state.population), keep);
-    state.population = std::move(survivors);
-    if (keep == static_cast<std::size_t>(config_.population)) return;
+    // Each rung's episodes are new; a chromosome's fitness is the mean over all the episodes it has played.
+    Population measured;
+    measured.reserve(in.size());
+    for (const std::size_t i : in) measured.push_back(pop[i]);
+    std::vector<Individual*> ptrs;
+    ptrs.reserve(measured.size());
+    for (Individual& m : measured) ptrs.push_back(&m);
+    evaluate_(ptrs, episodes, fmt::format("{}{}", tag, rung).c_str(), state, row);
+    for (std::size_t k = 0; k < in.size(); ++k) pool_measurement(pop[in[k]], measured[k].fitness, measured[k].episodes);
+    // Those in play have played more episodes than any that dropped out, so they lead the ranking.
+    const std::vector<std::size_t> order = rank_by_fitness(pop);
+    in.assign(order.begin(), order.begin() + static_cast<std::ptrdiff_t>(in.size()));
+    double sum = 0.0;
+    for (const std::size_t i : in) sum += pop[i].fitness;
+    const std::size_t kept = std::max(keep, in.size() / 2);
+    log_->log(level, "{} rung {}: {} chromosomes, {} episodes each ({} new), best {:.2f} s, mean {:.2f} s; {} go on",
+              tag, rung, in.size(), pop[in.front()].episodes, episodes, pop[in.front()].fitness,
+              sum / static_cast<double>(in.size()), kept);
+    if (kept == keep) return;
+    in.resize(kept);
     episodes *= 2;
   }
 }
@@ -195,9 +218,13 @@ void ThreePhaseGa::generation_(GaState& state) {
   GenerationRow row;
   row.generation = g;
   state.population = breed(state.population, state, g);
-  std::vector<Individual*> all;
-  for (Individual& ind : state.population) all.push_back(&ind);
-  evaluate_(all, config_.episodes_generation, "nd", state, row);
+  if (config_.race_episodes > 0) {
+    race_(state, row, config_.race_episodes, config_.race_keep(), "race", spdlog::level::debug);
+  } else {
+    std::vector<Individual*> all;
+    for (Individual& ind : state.population) all.push_back(&ind);
+    evaluate_(all, config_.episodes_generation, "nd", state, row);
+  }
 
   BestList list(static_cast<std::size_t>(config_.best_list_size));
   list.assign(state.best_list);

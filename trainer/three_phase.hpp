@@ -3,6 +3,7 @@
 
 #include <functional>
 #include <memory>
+#include <string>
 
 #include <spdlog/logger.h>
 
@@ -40,8 +41,13 @@ class ThreePhaseGa {
 
  private:
   void pre_evolution_(GaState& state);
-  /// --screen: races state.population (the drawn chromosomes) down to config.population by successive halving.
+  /// --screen: races state.population (the drawn chromosomes) down to config.population and keeps those.
   void screen_(GaState& state, GenerationRow& row);
+  /// Successive halving over state.population, every measurement cleared first: the chromosomes still in play
+  /// `episodes` new ones (doubling each rung), pooled, and the better half goes on, never fewer than `keep`; the
+  /// race ends with the rung that leaves `keep`. The others keep the means they had when they dropped out.
+  void race_(GaState& state, GenerationRow& row, int episodes, std::size_t keep, const std::string& tag,
+             spdlog::level::level_enum level);
   void generation_(GaState& state);
   void post_evolution_(GaState& state);
   /// Evaluates `inds` with `episodes` each, sets their fitness, counts into state and row.

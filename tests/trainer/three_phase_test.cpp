@@ -103,6 +103,7 @@ TEST(ThreePhaseGa, ScreeningRacesTheDrawnChromosomesDownByHalvingOnPooledEpisode
   std::map<std::vector<double>, double> first;
   for (const auto& r : ev.batches[0]) first[r.genome.genes] = r.mean;
   std::vector<double> rung0;
+  rung0.reserve(first.size());
   for (const auto& [genes, mean] : first) rung0.push_back(mean);
   std::sort(rung0.rbegin(), rung0.rend());
   std::vector<std::pair<double, std::vector<double>>> pooled;
@@ -150,6 +151,78 @@ TEST(ThreePhaseGa, GenerationMeasuresWithNdAndReMeasuresOnlyCandidatesWithNb) {
   EXPECT_EQ(s.history.back().episodes, static_cast<std::int64_t>(24 + 5 * rechecked));
   for (const auto& b : s.best_list) EXPECT_EQ(b.episodes, 5);  // the list only holds N_B measurements
   EXPECT_GE(s.best_list.back().fitness, min_before);
+}
+
+TEST(ThreePhaseGa, ARacedGenerationHalvesOnPooledEpisodesAndRanksByHowFarEachGot) {
+  GaConfig c = small_config();
+  c.race_episodes = 2;
+  c.common_seeds = true;
+  RecordingEvaluator ev;
+  ThreePhaseGa ga(c, ev, quiet());
+  GaState s = ga.initial_state();
+  ga.step(s);
+  const std::size_t before = ev.batches.size();
+  ga.step(s);
+  // 12 on 2 episodes, the better 6 on 4 new ones, then the best 3 (--best-list) are the race's end; N_D is unused.
+  ASSERT_GE(ev.batches.size(), before + 2);
+  const auto& rung0 = ev.batches[before];
+  const auto& rung1 = ev.batches[before + 1];
+  ASSERT_EQ(rung0.size(), 12u);
+  ASSERT_EQ(rung1.size(), 6u);
+  for (const auto& r : rung0) EXPECT_EQ(r.episodes, 2) << r.label;
+  for (const auto& r : rung1) EXPECT_EQ(r.episodes, 4) << r.label;
+  EXPECT_EQ(rung1.front().label.rfind("g1-id", 0), 0u);
+  EXPECT_NE(rung1.front().label.find("-race1"), std::string::npos) << rung1.front().label;
+  std::map<std::vector<double>, double> first;
+  for (const auto& r : rung0) first[r.genome.genes] = r.mean;
+  std::vector<double> means0;
+  means0.reserve(first.size());
+  for (const auto& [genes, mean] : first) means0.push_back(mean);
+  std::sort(means0.rbegin(), means0.rend());
+  std::map<std::vector<double>, double> pooled;
+  for (const auto& r : rung1) {
+    ASSERT_TRUE(first.contains(r.genome.genes));
+    EXPECT_GE(first[r.genome.genes], means0[5]);  // the better half of rung 0 went on
+    pooled[r.genome.genes] = (2.0 * first[r.genome.genes] + 4.0 * r.mean) / 6.0;
+  }
+  // The population keeps everyone: the six that went on with their pooled means over 6 episodes, ranked ahead of
+  // the six that dropped out with their 2, whatever those means are.
+  ASSERT_EQ(s.population.size(), 12u);
+  const auto order = rank_by_fitness(s.population);
+  for (std::size_t k = 0; k < 12; ++k) {
+    const Individual& ind = s.population[order[k]];
+    if (k < 6) {
+      ASSERT_TRUE(pooled.contains(ind.genome.genes));
+      EXPECT_EQ(ind.episodes, 6);
+      EXPECT_NEAR(ind.fitness, pooled[ind.genome.genes], 1e-9);
+    } else {
+      EXPECT_EQ(ind.episodes, 2);
+      EXPECT_NEAR(ind.fitness, first[ind.genome.genes], 1e-9);
+    }
+  }
+  // Candidates for the best list come from the front of that ranking, each re-measured with N_B.
+  const std::size_t rechecked = ev.batches.size() == before + 3 ? ev.batches[before + 2].size() : 0;
+  for (std::size_t b = before + 2; b < ev.batches.size(); ++b) {
+    for (const auto& r : ev.batches[b]) {
+      EXPECT_EQ(r.episodes, 5);
+      EXPECT_TRUE(pooled.contains(r.genome.genes)) << r.label;
+    }
+  }
+  EXPECT_EQ(s.history.back().episodes, static_cast<std::int64_t>(12 * 2 + 6 * 4 + 5 * rechecked));
+}
+
+TEST(Population, RanksMoreEpisodesFirstThenFitness) {
+  Population pop(3);
+  pop[0].id = 1;
+  pop[0].fitness = 20.0;  // dropped out of a race early, on a lucky mean
+  pop[0].episodes = 2;
+  pop[1].id = 2;
+  pop[1].fitness = 12.0;
+  pop[1].episodes = 6;
+  pop[2].id = 3;
+  pop[2].fitness = 14.0;
+  pop[2].episodes = 6;
+  EXPECT_EQ(rank_by_fitness(pop), (std::vector<std::size_t>{2, 1, 0}));
 }
 
 TEST(ThreePhaseGa, RemeasuredBestListMembersPoolTheirEpisodesBeforeCandidatesAreOffered) {
