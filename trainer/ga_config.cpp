@@ -48,6 +48,7 @@ void GaConfig::validate() const {
   require(race_episodes >= 0 && race_episodes <= 1000000, "race-episodes", race_episodes, "0 (none) or 1..1000000");
   require(race_episodes == 0 || static_cast<std::size_t>(population) >= 2 * race_keep(), "race-episodes", race_episodes,
           "0 unless --population is at least twice max(--cem-elite, --best-list), so that a rung can halve");
+  require(restart_every >= 0 && restart_every <= 1000000, "restart-every", restart_every, "0 (never) or 1..1000000");
   require(episodes_per_match >= 0 && episodes_per_match <= 1000000, "episodes-per-match", episodes_per_match,
           "0..1000000 (0: one match per evaluation)");
   require(init_genes.empty() || init_genes.size() == layout.gene_count(), "init-policy", init_genes.size(),
@@ -101,6 +102,7 @@ nlohmann::json to_json(const GaConfig& c) {
     j["screen-episodes"] = c.screen_episodes;
   }
   if (c.race_episodes > 0) j["race-episodes"] = c.race_episodes;
+  if (c.restart_every > 0) j["restart-every"] = c.restart_every;
   return j;
 }
 
@@ -160,6 +162,8 @@ GaConfig ga_config_from_json(const nlohmann::json& j, GaConfig c) {
         c.screen_episodes = value.get<int>();
       else if (key == "race-episodes")
         c.race_episodes = value.get<int>();
+      else if (key == "restart-every")
+        c.restart_every = value.get<int>();
       else if (key == "gene-min")
         c.bounds.lo = value.get<double>();
       else if (key == "gene-max")

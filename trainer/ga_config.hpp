@@ -46,6 +46,10 @@ struct GaConfig {
   /// episodes, the better half twice as many new ones (pooled), and so on until max(cem_elite, best_list_size) are
   /// left; a chromosome ranks by how far it got, then by its mean (0: N_D each, the thesis) (--race-episodes)
   int race_episodes = 0;
+  /// An extension: generations restart_every + 1, 2 restart_every + 1, ... do not breed but start afresh, drawn as
+  /// pre-evolution draws (with screen, a new race), and the best list carries over, so one run searches several
+  /// basins instead of the one its first generations favour (0: never, the thesis) (--restart-every)
+  int restart_every = 0;
   /// An extension: every generation, each best-list member is measured again with N_B new episodes, pooled with its
   /// earlier ones, before the generation's candidates are offered; a member that entered on a lucky N_B mean falls
   /// back towards its true one and makes room (false: a member keeps its first measurement, the thesis)

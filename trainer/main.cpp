@@ -133,6 +133,11 @@ int run_trainer(int argc, char** argv, trainer::mpi::MpiSession* mpi) {
                  "this many, the better half twice as many new ones (pooled), and so on down to max(--cem-elite, "
                  "--best-list); ranked by how far they got, then by mean (0: N_D each, the thesis)")
       ->capture_default_str();
+  app.add_option("--restart-every", ga.restart_every,
+                 "an extension: every this many generations start afresh instead of breeding: a new population drawn "
+                 "as pre-evolution draws it (with --screen, a new race), the best list kept, so one run searches "
+                 "several basins (0: never, the thesis)")
+      ->capture_default_str();
   app.add_option("--episodes-per-match", ga.episodes_per_match,
                  "an extension: play an evaluation as matches of at most this many episodes, each with its own seed "
                  "and so its own join gaps (0: one match per evaluation, the default)")

@@ -130,15 +130,13 @@ Population ThreePhaseGa::breed(const Population& parents, GaState& state, int ge
   return children;
 }
 
-void ThreePhaseGa::pre_evolution_(GaState& state) {
-  GenerationRow row;
-  row.generation = 0;
+void ThreePhaseGa::draw_start_(GaState& state, GenerationRow& row) {
   state.population.clear();
   const int drawn = config_.screen > 0 ? config_.screen : config_.population;
   for (int i = 0; i < drawn; ++i) {
     Individual ind;
     ind.id = state.next_id++;
-    ind.born = 0;
+    ind.born = row.generation;
     if (config_.init_genes.empty()) {
       ind.genome = random_genome(config_.layout.gene_count(), config_.bounds, state.streams.init);
     } else {
@@ -148,6 +146,12 @@ void ThreePhaseGa::pre_evolution_(GaState& state) {
     state.population.push_back(std::move(ind));
   }
   if (config_.screen > 0) screen_(state, row);
+}
+
+void ThreePhaseGa::pre_evolution_(GaState& state) {
+  GenerationRow row;
+  row.generation = 0;
+  draw_start_(state, row);
   std::vector<Individual*> all;
   for (Individual& ind : state.population) all.push_back(&ind);
   evaluate_(all, config_.episodes_best, "nb", state, row);
@@ -213,18 +217,30 @@ void ThreePhaseGa::race_(GaState& state, GenerationRow& row, int episodes, std::
   }
 }
 
+void ThreePhaseGa::measure_generation_(GaState& state, GenerationRow& row) {
+  if (config_.race_episodes > 0) {
+    race_(state, row, config_.race_episodes, config_.race_keep(), "race", spdlog::level::debug);
+    return;
+  }
+  std::vector<Individual*> all;
+  for (Individual& ind : state.population) all.push_back(&ind);
+  evaluate_(all, config_.episodes_generation, "nd", state, row);
+}
+
 void ThreePhaseGa::generation_(GaState& state) {
   const int g = state.generation + 1;
   GenerationRow row;
   row.generation = g;
-  state.population = breed(state.population, state, g);
-  if (config_.race_episodes > 0) {
-    race_(state, row, config_.race_episodes, config_.race_keep(), "race", spdlog::level::debug);
+  const bool restart = config_.restart_every > 0 && g > 1 && (g - 1) % config_.restart_every == 0;
+  if (restart) {
+    draw_start_(state, row);
+    log_->info("generation {}: a restart, {} new chromosomes{}; the best list kept", g, state.population.size(),
+               config_.screen > 0 ? fmt::format(" raced from {}", config_.screen) : std::string());
   } else {
-    std::vector<Individual*> all;
-    for (Individual& ind : state.population) all.push_back(&ind);
-    evaluate_(all, config_.episodes_generation, "nd", state, row);
+    state.population = breed(state.population, state, g);
   }
+  // A screened restart has been measured by its race already.
+  if (!restart || config_.screen == 0) measure_generation_(state, row);
 
   BestList list(static_cast<std::size_t>(config_.best_list_size));
   list.assign(state.best_list);

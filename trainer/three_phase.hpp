@@ -41,6 +41,11 @@ class ThreePhaseGa {
 
  private:
   void pre_evolution_(GaState& state);
+  /// Pre-evolution's draw, also every restart's: random genes (or around --init-policy), born in row.generation;
+  /// with --screen, raced down to --population.
+  void draw_start_(GaState& state, GenerationRow& row);
+  /// A generation's measurement: the race (--race-episodes) or N_D episodes each.
+  void measure_generation_(GaState& state, GenerationRow& row);
   /// --screen: races state.population (the drawn chromosomes) down to config.population and keeps those.
   void screen_(GaState& state, GenerationRow& row);
   /// Successive halving over state.population, every measurement cleared first: the chromosomes still in play

@@ -59,6 +59,7 @@ TEST(GaConfig, InvalidValuesNameTheFlag) {
          c.cem_elite = 30;  // 50 chromosomes cannot halve down to 30
        },
        "--race-episodes 4"},
+      {[](GaConfig& c) { c.restart_every = -5; }, "--restart-every -5"},
       {[](GaConfig& c) { c.bounds.hi = -2.0; }, "--gene-max -2"},
       {[](GaConfig& c) { c.layout.keepers = 1; }, "--keepers 1"},
       {[](GaConfig& c) { c.layout.takers = 0; }, "--takers 0"},
@@ -108,6 +109,9 @@ TEST(GaConfig, JsonRoundTripAndUnknownKeys) {
   EXPECT_EQ(ga_config_from_json(to_json(c)), c);
   EXPECT_FALSE(to_json(c).contains("race-episodes"));
   c.race_episodes = 6;
+  EXPECT_EQ(ga_config_from_json(to_json(c)), c);
+  EXPECT_FALSE(to_json(c).contains("restart-every"));
+  c.restart_every = 50;
   EXPECT_EQ(ga_config_from_json(to_json(c)), c);
   EXPECT_THROW(ga_config_from_json(nlohmann::json{{"mutation-distribution", "uniform"}}), std::invalid_argument);
   EXPECT_THROW(ga_config_from_json(nlohmann::json{{"popluation", 3}}), std::invalid_argument);

@@ -211,6 +211,50 @@ TEST(ThreePhaseGa, ARacedGenerationHalvesOnPooledEpisodesAndRanksByHowFarEachGot
   EXPECT_EQ(s.history.back().episodes, static_cast<std::int64_t>(12 * 2 + 6 * 4 + 5 * rechecked));
 }
 
+TEST(ThreePhaseGa, ARestartDrawsAFreshScreenedPopulationAndKeepsTheBestList) {
+  GaConfig c = small_config();
+  c.restart_every = 2;
+  c.screen = 30;
+  RecordingEvaluator ev;
+  ThreePhaseGa ga(c, ev, quiet());
+  GaState s = ga.initial_state();
+  for (int step = 0; step < 3; ++step) ga.step(s);  // pre-evolution, generations 1 and 2: bred
+  for (const Individual& ind : s.population) EXPECT_GT(ind.born, 0);
+  const std::vector<Individual> list_before = s.best_list;
+  const std::uint64_t next_id = s.next_id;
+  const std::size_t before = ev.batches.size();
+  ga.step(s);  // generation 3: a restart
+  // A new race of 30 drawn chromosomes (30 on 2 episodes, 15 on 4, 12 kept) and no N_D batch; then the candidates.
+  ASSERT_GE(ev.batches.size(), before + 2);
+  ASSERT_EQ(ev.batches[before].size(), 30u);
+  ASSERT_EQ(ev.batches[before + 1].size(), 15u);
+  EXPECT_NE(ev.batches[before].front().label.find("g3-id"), std::string::npos);
+  EXPECT_NE(ev.batches[before].front().label.find("-screen0"), std::string::npos);
+  ASSERT_LE(ev.batches.size(), before + 3);
+  for (std::size_t b = before + 2; b < ev.batches.size(); ++b) {
+    for (const auto& r : ev.batches[b]) EXPECT_NE(r.label.find("-nb"), std::string::npos) << r.label;
+  }
+  ASSERT_EQ(s.population.size(), 12u);
+  for (const Individual& ind : s.population) {
+    EXPECT_GE(ind.id, next_id);  // every one new
+    EXPECT_EQ(ind.born, 3);
+    EXPECT_EQ(ind.episodes, 6);
+  }
+  // The list kept what it had, except where a newcomer beat its minimum.
+  ASSERT_EQ(s.best_list.size(), list_before.size());
+  EXPECT_GE(s.best_list.back().fitness, list_before.back().fitness);
+  std::size_t kept = 0;
+  for (const Individual& b : s.best_list) kept += b.id < next_id ? 1 : 0;
+  const std::size_t rechecked = ev.batches.size() == before + 3 ? ev.batches[before + 2].size() : 0;
+  EXPECT_LE(s.best_list.size() - kept, rechecked);
+  const std::size_t before4 = ev.batches.size();
+  ga.step(s);  // generation 4 breeds from the restart's population again, measured with N_D
+  ASSERT_GT(ev.batches.size(), before4);
+  EXPECT_EQ(ev.batches[before4].size(), 12u);
+  EXPECT_NE(ev.batches[before4].front().label.find("-nd"), std::string::npos) << ev.batches[before4].front().label;
+  for (const Individual& ind : s.population) EXPECT_EQ(ind.born, 4);
+}
+
 TEST(Population, RanksMoreEpisodesFirstThenFitness) {
   Population pop(3);
   pop[0].id = 1;
