@@ -8,7 +8,7 @@
 
 namespace trainer {
 
-GeneDistribution fit_elite(const Population& pop, int elite, double sigma_floor) {
+GeneDistribution fit_elite(const Population& pop, int elite, double sigma_floor, double sigma_cap) {
   if (elite < 1 || static_cast<std::size_t>(elite) > pop.size()) {
     throw std::invalid_argument("fit_elite: elite " + std::to_string(elite) + " is not in 1.." +
                                 std::to_string(pop.size()));
@@ -16,6 +16,7 @@ GeneDistribution fit_elite(const Population& pop, int elite, double sigma_floor)
   if (!(sigma_floor >= 0.0) || !std::isfinite(sigma_floor)) {
     throw std::invalid_argument("fit_elite: sigma floor must be a finite number >= 0");
   }
+  if (!(sigma_cap > 0.0)) throw std::invalid_argument("fit_elite: sigma cap must be > 0");
   const auto order = rank_by_fitness(pop);
   const std::size_t n = pop[order.front()].genome.genes.size();
   GeneDistribution d{std::vector<double>(n, 0.0), std::vector<double>(n, 0.0)};
@@ -29,11 +30,11 @@ GeneDistribution fit_elite(const Population& pop, int elite, double sigma_floor)
     const auto& g = pop[order[static_cast<std::size_t>(e)]].genome.genes;
     for (std::size_t j = 0; j < n; ++j) d.sigma[j] += (g[j] - d.mean[j]) * (g[j] - d.mean[j]);
   }
-  for (double& s : d.sigma) s = std::sqrt(s / elite) + sigma_floor;
+  for (double& s : d.sigma) s = std::min(std::sqrt(s / elite) + sigma_floor, sigma_cap);
   return d;
 }
 
-double sigma_floor_at(double start, std::optional<double> end, int generation, int generations) {
+double linear_schedule_at(double start, std::optional<double> end, int generation, int generations) {
   if (!end) return start;
   if (generations <= 1) return *end;
   const double t = std::clamp(static_cast<double>(generation - 1) / static_cast<double>(generations - 1), 0.0, 1.0);

@@ -38,6 +38,12 @@ void GaConfig::validate() const {
     require(std::isfinite(*cem_sigma_floor_end) && *cem_sigma_floor_end >= 0.0, "cem-sigma-floor-end",
             *cem_sigma_floor_end, ">= 0");
   }
+  for (const auto& [cap, flag] :
+       {std::pair{cem_sigma_cap, "cem-sigma-cap"}, std::pair{cem_sigma_cap_end, "cem-sigma-cap-end"}}) {
+    if (cap) require(std::isfinite(*cap) && *cap > 0.0, flag, *cap, "> 0");
+  }
+  require(!cem_sigma_cap_end || cem_sigma_cap, "cem-sigma-cap-end", cem_sigma_cap_end.value_or(0.0),
+          "only with --cem-sigma-cap (the cap it falls from)");
   require(elite >= 0 && elite <= best_list_size && elite < population, "elite", elite,
           "0..best-list and below population");
   require(std::isfinite(init_sigma) && init_sigma > 0.0, "init-sigma", init_sigma, "> 0");
@@ -96,6 +102,8 @@ nlohmann::json to_json(const GaConfig& c) {
                    {"tied-passes", c.layout.tied_passes}};
   // Written only when set, so the checkpoints of runs without a schedule read as before.
   if (c.cem_sigma_floor_end) j["cem-sigma-floor-end"] = *c.cem_sigma_floor_end;
+  if (c.cem_sigma_cap) j["cem-sigma-cap"] = *c.cem_sigma_cap;
+  if (c.cem_sigma_cap_end) j["cem-sigma-cap-end"] = *c.cem_sigma_cap_end;
   if (c.remeasure_best_list) j["remeasure-best-list"] = true;
   if (c.screen > 0) {
     j["screen"] = c.screen;
@@ -154,6 +162,10 @@ GaConfig ga_config_from_json(const nlohmann::json& j, GaConfig c) {
         c.cem_sigma_floor = value.get<double>();
       else if (key == "cem-sigma-floor-end")
         c.cem_sigma_floor_end = value.is_null() ? std::nullopt : std::optional<double>(value.get<double>());
+      else if (key == "cem-sigma-cap")
+        c.cem_sigma_cap = value.is_null() ? std::nullopt : std::optional<double>(value.get<double>());
+      else if (key == "cem-sigma-cap-end")
+        c.cem_sigma_cap_end = value.is_null() ? std::nullopt : std::optional<double>(value.get<double>());
       else if (key == "remeasure-best-list")
         c.remeasure_best_list = value.get<bool>();
       else if (key == "screen")

@@ -78,6 +78,11 @@ struct GaConfig {
   /// early, so the distribution cannot settle on the first local optimum; narrow late, so it can fine-tune); unset:
   /// constant (--cem-sigma-floor-end)
   std::optional<double> cem_sigma_floor_end;
+  /// An extension: every fitted standard deviation is held to at most this, gene units, so the distribution narrows
+  /// even when N_D's noise keeps the elite spread out (unset: no cap) (--cem-sigma-cap); with cem_sigma_cap_end the
+  /// cap falls linearly to that at max_generations, as the floor's schedule (--cem-sigma-cap-end)
+  std::optional<double> cem_sigma_cap;
+  std::optional<double> cem_sigma_cap_end;
   GeneBounds bounds{};    ///< every gene's interval (--gene-min, --gene-max)
   GenomeLayout layout{};  ///< network shape (--keepers, --takers, --hidden, --biases, --shared-network, --tied-passes)
   bool operator==(const GaConfig&) const = default;

@@ -170,6 +170,12 @@ int run_trainer(int argc, char** argv, trainer::mpi::MpiSession* mpi) {
                  "with --cem-elite, an extension: the floor falls linearly from --cem-sigma-floor at generation 1 to "
                  "this at --generations (wide early so the search does not settle on the first local optimum, "
                  "narrow late; default: constant)");
+  app.add_option("--cem-sigma-cap", ga.cem_sigma_cap,
+                 "with --cem-elite, an extension: hold every fitted standard deviation to at most this, gene units, so "
+                 "the distribution narrows even when noise keeps the elite spread out (default: no cap)");
+  app.add_option("--cem-sigma-cap-end", ga.cem_sigma_cap_end,
+                 "with --cem-sigma-cap: the cap falls linearly from --cem-sigma-cap at generation 1 to this at "
+                 "--generations (default: constant)");
   app.add_option("--gene-min", ga.bounds.lo, "lower bound of every gene")->capture_default_str();
   app.add_option("--gene-max", ga.bounds.hi, "upper bound of every gene")->capture_default_str();
   app.add_option("--keepers", ga.layout.keepers, "keepers (n)")->capture_default_str();

@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cstddef>
+#include <limits>
 #include <numeric>
 #include <stdexcept>
 #include <string>
@@ -93,8 +94,11 @@ Population ThreePhaseGa::breed(const Population& parents, GaState& state, int ge
   for (const Individual* e : elite) children.push_back(*e);
   if (config_.cem_elite > 0) {
     const double floor =
-        sigma_floor_at(config_.cem_sigma_floor, config_.cem_sigma_floor_end, generation, config_.max_generations);
-    const GeneDistribution d = fit_elite(parents, config_.cem_elite, floor);
+        linear_schedule_at(config_.cem_sigma_floor, config_.cem_sigma_floor_end, generation, config_.max_generations);
+    const double cap = config_.cem_sigma_cap ? linear_schedule_at(*config_.cem_sigma_cap, config_.cem_sigma_cap_end,
+                                                                  generation, config_.max_generations)
+                                             : std::numeric_limits<double>::infinity();
+    const GeneDistribution d = fit_elite(parents, config_.cem_elite, floor, cap);
     while (children.size() < size) {
       Individual c;
       c.genome = children.size() == elite.size() ? mean_genome(d, config_.bounds)

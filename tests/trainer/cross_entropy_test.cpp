@@ -28,6 +28,11 @@ TEST(CrossEntropy, FitsMeanAndStdOfTheFittestOnly) {
   EXPECT_DOUBLE_EQ(d.sigma[1], std::sqrt(56.0 / 3.0));  // (16 + 4 + 36) / 3
   const GeneDistribution floored = fit_elite(pop, 3, 0.5);
   EXPECT_DOUBLE_EQ(floored.sigma[0], d.sigma[0] + 0.5);
+  // The cap holds each spread to at most it, floor included; below it a spread is left alone.
+  const GeneDistribution capped = fit_elite(pop, 3, 0.5, 3.0);
+  EXPECT_DOUBLE_EQ(capped.sigma[0], d.sigma[0] + 0.5);  // 2.13
+  EXPECT_DOUBLE_EQ(capped.sigma[1], 3.0);               // 4.82 held to 3
+  EXPECT_EQ(capped.mean, d.mean);
   // One elite: its genes, with the floor as the spread.
   const GeneDistribution one = fit_elite(pop, 1, 0.25);
   EXPECT_EQ(one.mean, (std::vector<double>{3.0, 0.0}));
@@ -41,15 +46,17 @@ TEST(CrossEntropy, RefusesBadArguments) {
   EXPECT_THROW(fit_elite(pop, 2, 0.1), std::invalid_argument);  // lengths differ
   EXPECT_THROW(fit_elite(pop, 1, -0.1), std::invalid_argument);
   EXPECT_THROW(fit_elite(pop, 1, NAN), std::invalid_argument);
+  EXPECT_THROW(fit_elite(pop, 1, 0.1, 0.0), std::invalid_argument);
+  EXPECT_THROW(fit_elite(pop, 1, 0.1, NAN), std::invalid_argument);
 }
 
 TEST(CrossEntropy, SigmaFloorScheduleIsLinearFromStartToEnd) {
-  EXPECT_DOUBLE_EQ(sigma_floor_at(0.5, std::nullopt, 7, 100), 0.5);  // no schedule: constant
-  EXPECT_DOUBLE_EQ(sigma_floor_at(2.0, 0.1, 1, 20), 2.0);
-  EXPECT_DOUBLE_EQ(sigma_floor_at(2.0, 0.1, 20, 20), 0.1);
-  EXPECT_NEAR(sigma_floor_at(2.0, 0.1, 10, 20), 2.0 - 1.9 * 9.0 / 19.0, 1e-12);
-  EXPECT_DOUBLE_EQ(sigma_floor_at(2.0, 0.1, 25, 20), 0.1);  // past the last generation (a resumed, longer run)
-  EXPECT_DOUBLE_EQ(sigma_floor_at(2.0, 0.1, 1, 1), 0.1);
+  EXPECT_DOUBLE_EQ(linear_schedule_at(0.5, std::nullopt, 7, 100), 0.5);  // no schedule: constant
+  EXPECT_DOUBLE_EQ(linear_schedule_at(2.0, 0.1, 1, 20), 2.0);
+  EXPECT_DOUBLE_EQ(linear_schedule_at(2.0, 0.1, 20, 20), 0.1);
+  EXPECT_NEAR(linear_schedule_at(2.0, 0.1, 10, 20), 2.0 - 1.9 * 9.0 / 19.0, 1e-12);
+  EXPECT_DOUBLE_EQ(linear_schedule_at(2.0, 0.1, 25, 20), 0.1);  // past the last generation (a resumed, longer run)
+  EXPECT_DOUBLE_EQ(linear_schedule_at(2.0, 0.1, 1, 1), 0.1);
 }
 
 TEST(CrossEntropy, SamplesFollowTheDistributionWithinBounds) {

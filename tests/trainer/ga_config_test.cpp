@@ -60,6 +60,8 @@ TEST(GaConfig, InvalidValuesNameTheFlag) {
        },
        "--race-episodes 4"},
       {[](GaConfig& c) { c.restart_every = -5; }, "--restart-every -5"},
+      {[](GaConfig& c) { c.cem_sigma_cap = 0.0; }, "--cem-sigma-cap 0"},
+      {[](GaConfig& c) { c.cem_sigma_cap_end = 0.1; }, "--cem-sigma-cap-end 0.1"},
       {[](GaConfig& c) { c.bounds.hi = -2.0; }, "--gene-max -2"},
       {[](GaConfig& c) { c.layout.keepers = 1; }, "--keepers 1"},
       {[](GaConfig& c) { c.layout.takers = 0; }, "--takers 0"},
@@ -109,6 +111,10 @@ TEST(GaConfig, JsonRoundTripAndUnknownKeys) {
   EXPECT_EQ(ga_config_from_json(to_json(c)), c);
   EXPECT_FALSE(to_json(c).contains("race-episodes"));
   c.race_episodes = 6;
+  EXPECT_EQ(ga_config_from_json(to_json(c)), c);
+  EXPECT_FALSE(to_json(c).contains("cem-sigma-cap"));
+  c.cem_sigma_cap = 2.0;
+  c.cem_sigma_cap_end = 0.1;
   EXPECT_EQ(ga_config_from_json(to_json(c)), c);
   EXPECT_FALSE(to_json(c).contains("restart-every"));
   c.restart_every = 50;

@@ -589,6 +589,30 @@ TEST(ThreePhaseGaCrossEntropy, SigmaFloorFollowsItsSchedule) {
   }
 }
 
+TEST(ThreePhaseGaCrossEntropy, SigmaCapFollowsItsSchedule) {
+  GaConfig c = cem_config();
+  c.cem_sigma_cap = 2.0;
+  c.cem_sigma_cap_end = 0.1;
+  FakeEvaluator ev;
+  ThreePhaseGa ga(c, ev, quiet());
+  GaState s = ga.initial_state();
+  ga.step(s);
+  // The random population's elite spread (about 0.58 of the gene range [-1, 1]) is above the late caps.
+  for (const auto& [g, cap] :
+       {std::pair{1, 2.0}, std::pair{15, std::lerp(2.0, 0.1, 14.0 / 29.0)}, std::pair{30, 0.1}}) {
+    GaState bred = s;
+    GaState expected = s;
+    const Population kids = ga.breed(s.population, bred, g);
+    const GeneDistribution d = fit_elite(s.population, 5, c.cem_sigma_floor, cap);
+    EXPECT_EQ(kids[1].genome.genes, sample_genome(d, c.bounds, expected.streams.mutation).genes) << "generation " << g;
+    if (g == 30) {
+      const GeneDistribution uncapped = fit_elite(s.population, 5, c.cem_sigma_floor);
+      EXPECT_NE(kids[1].genome.genes, sample_genome(uncapped, c.bounds, s.streams.mutation).genes);
+      for (const double sigma : d.sigma) EXPECT_DOUBLE_EQ(sigma, 0.1);
+    }
+  }
+}
+
 TEST(ThreePhaseGaCrossEntropy, ImprovesOnTheFakeLandscapeAndResumes) {
   FakeEvaluator ev;
   ThreePhaseGa ga(cem_config(), ev, quiet());
