@@ -7,6 +7,7 @@
 #include <spdlog/sinks/null_sink.h>
 #include <algorithm>
 #include <cmath>
+#include <functional>
 #include <map>
 #include <numeric>
 #include <set>
@@ -570,47 +571,44 @@ TEST(ThreePhaseGaCrossEntropy, FirstChildIsTheEliteMeanTheRestAreDrawn) {
   }
 }
 
-TEST(ThreePhaseGaCrossEntropy, SigmaFloorFollowsItsSchedule) {
-  GaConfig c = cem_config();
-  c.cem_sigma_floor = 3.0;
-  c.cem_sigma_floor_end = 0.0;
+/// Breeds generations 1, 15 and 30 of `c` (30 generations) from one population and checks each child 1 against a
+/// draw from `fit(population, value)`, value the schedule's at that generation: `start` at 1, `end` at 30, linear
+/// between. Returns the population bred from.
+Population expect_scheduled_children(const GaConfig& c, double start, double end,
+                                     const std::function<GeneDistribution(const Population&, double)>& fit) {
   FakeEvaluator ev;
   ThreePhaseGa ga(c, ev, quiet());
   GaState s = ga.initial_state();
   ga.step(s);
-  // Generation g's children are drawn with the floor of g: 3 at 1, 0 at 30, 1.5 + 1.5 / 29 at 15.
-  for (const auto& [g, floor] :
-       {std::pair{1, 3.0}, std::pair{15, std::lerp(3.0, 0.0, 14.0 / 29.0)}, std::pair{30, 0.0}}) {
+  for (const auto& [g, value] :
+       {std::pair{1, start}, std::pair{15, std::lerp(start, end, 14.0 / 29.0)}, std::pair{30, end}}) {
     GaState bred = s;
     GaState expected = s;
     const Population kids = ga.breed(s.population, bred, g);
-    const GeneDistribution d = fit_elite(s.population, 5, floor);
-    EXPECT_EQ(kids[1].genome.genes, sample_genome(d, c.bounds, expected.streams.mutation).genes) << "generation " << g;
+    EXPECT_EQ(kids[1].genome.genes, sample_genome(fit(s.population, value), c.bounds, expected.streams.mutation).genes)
+        << "generation " << g;
   }
+  return s.population;
+}
+
+TEST(ThreePhaseGaCrossEntropy, SigmaFloorFollowsItsSchedule) {
+  GaConfig c = cem_config();
+  c.cem_sigma_floor = 3.0;
+  c.cem_sigma_floor_end = 0.0;
+  expect_scheduled_children(c, 3.0, 0.0, [](const Population& p, double floor) { return fit_elite(p, 5, floor); });
 }
 
 TEST(ThreePhaseGaCrossEntropy, SigmaCapFollowsItsSchedule) {
   GaConfig c = cem_config();
   c.cem_sigma_cap = 2.0;
   c.cem_sigma_cap_end = 0.1;
-  FakeEvaluator ev;
-  ThreePhaseGa ga(c, ev, quiet());
-  GaState s = ga.initial_state();
-  ga.step(s);
-  // The random population's elite spread (about 0.58 of the gene range [-1, 1]) is above the late caps.
-  for (const auto& [g, cap] :
-       {std::pair{1, 2.0}, std::pair{15, std::lerp(2.0, 0.1, 14.0 / 29.0)}, std::pair{30, 0.1}}) {
-    GaState bred = s;
-    GaState expected = s;
-    const Population kids = ga.breed(s.population, bred, g);
-    const GeneDistribution d = fit_elite(s.population, 5, c.cem_sigma_floor, cap);
-    EXPECT_EQ(kids[1].genome.genes, sample_genome(d, c.bounds, expected.streams.mutation).genes) << "generation " << g;
-    if (g == 30) {
-      const GeneDistribution uncapped = fit_elite(s.population, 5, c.cem_sigma_floor);
-      EXPECT_NE(kids[1].genome.genes, sample_genome(uncapped, c.bounds, s.streams.mutation).genes);
-      for (const double sigma : d.sigma) EXPECT_DOUBLE_EQ(sigma, 0.1);
-    }
-  }
+  const double floor = c.cem_sigma_floor;
+  const Population pop = expect_scheduled_children(
+      c, 2.0, 0.1, [floor](const Population& p, double cap) { return fit_elite(p, 5, floor, cap); });
+  // The random population's elite spread (about 0.58 in the gene range [-1, 1]) is above the last cap, so it binds.
+  for (const double sigma : fit_elite(pop, 5, floor, 0.1).sigma) EXPECT_DOUBLE_EQ(sigma, 0.1);
+  const GeneDistribution uncapped = fit_elite(pop, 5, floor);
+  for (const double sigma : uncapped.sigma) EXPECT_GT(sigma, 0.1);
 }
 
 TEST(ThreePhaseGaCrossEntropy, ImprovesOnTheFakeLandscapeAndResumes) {
