@@ -28,8 +28,7 @@ GaState ThreePhaseGa::initial_state() const {
   return s;
 }
 
-void ThreePhaseGa::evaluate_(std::vector<Individual*> inds, int episodes, const char* tag, GaState& state,
-                             GenerationRow& row) {
+void ThreePhaseGa::evaluate_(Population& inds, int episodes, const char* tag, GaState& state, GenerationRow& row) {
   if (inds.empty()) return;
   // Each evaluation is one match, or (--episodes-per-match M) ceil(episodes / M) matches of at most M episodes.
   const int per_match = config_.episodes_per_match > 0 ? std::min(config_.episodes_per_match, episodes) : episodes;
@@ -40,15 +39,15 @@ void ThreePhaseGa::evaluate_(std::vector<Individual*> inds, int episodes, const 
   }
   std::vector<EvalRequest> requests;
   requests.reserve(inds.size() * static_cast<std::size_t>(matches));
-  for (Individual* ind : inds) {
+  for (Individual& ind : inds) {
     for (int m = 0; m < matches; ++m) {
       EvalRequest r;
-      r.genome = &ind->genome;
+      r.genome = &ind.genome;
       r.episodes = std::min(per_match, episodes - m * per_match);
       r.seed = config_.common_seeds ? common[static_cast<std::size_t>(m)] : state.streams.evaluation();
       // fmt, not operator+: GCC 12 at -O3 warns falsely (-Wrestrict) on chains of string temporaries here.
-      r.label = matches > 1 ? fmt::format("g{}-id{}-{}-m{}", row.generation, ind->id, tag, m)
-                            : fmt::format("g{}-id{}-{}", row.generation, ind->id, tag);
+      r.label = matches > 1 ? fmt::format("g{}-id{}-{}-m{}", row.generation, ind.id, tag, m)
+                            : fmt::format("g{}-id{}-{}", row.generation, ind.id, tag);
       requests.push_back(std::move(r));
     }
   }
@@ -65,8 +64,8 @@ void ThreePhaseGa::evaluate_(std::vector<Individual*> inds, int episodes, const 
       }
       for (const double x : d) sum += x;
     }
-    inds[i]->fitness = sum / static_cast<double>(episodes);
-    inds[i]->episodes = episodes;
+    inds[i].fitness = sum / static_cast<double>(episodes);
+    inds[i].episodes = episodes;
   }
   row.evaluations += static_cast<std::int64_t>(inds.size());
   row.episodes += static_cast<std::int64_t>(inds.size()) * episodes;
@@ -156,9 +155,7 @@ void ThreePhaseGa::pre_evolution_(GaState& state) {
   GenerationRow row;
   row.generation = 0;
   draw_start_(state, row);
-  std::vector<Individual*> all;
-  for (Individual& ind : state.population) all.push_back(&ind);
-  evaluate_(all, config_.episodes_best, "nb", state, row);
+  evaluate_(state.population, config_.episodes_best, "nb", state, row);
   BestList list(static_cast<std::size_t>(config_.best_list_size));
   list.seed_from(state.population);
   state.best_list = list.items();
@@ -201,10 +198,7 @@ void ThreePhaseGa::race_(GaState& state, GenerationRow& row, int episodes, std::
     Population measured;
     measured.reserve(in.size());
     for (const std::size_t i : in) measured.push_back(pop[i]);
-    std::vector<Individual*> ptrs;
-    ptrs.reserve(measured.size());
-    for (Individual& m : measured) ptrs.push_back(&m);
-    evaluate_(ptrs, episodes, fmt::format("{}{}", tag, rung).c_str(), state, row);
+    evaluate_(measured, episodes, fmt::format("{}{}", tag, rung).c_str(), state, row);
     for (std::size_t k = 0; k < in.size(); ++k) pool_measurement(pop[in[k]], measured[k].fitness, measured[k].episodes);
     // Those in play have played more episodes than any that dropped out, so they lead the ranking.
     const std::vector<std::size_t> order = rank_by_fitness(pop);
@@ -226,9 +220,7 @@ void ThreePhaseGa::measure_generation_(GaState& state, GenerationRow& row) {
     race_(state, row, config_.race_episodes, config_.race_keep(), "race", spdlog::level::debug);
     return;
   }
-  std::vector<Individual*> all;
-  for (Individual& ind : state.population) all.push_back(&ind);
-  evaluate_(all, config_.episodes_generation, "nd", state, row);
+  evaluate_(state.population, config_.episodes_generation, "nd", state, row);
 }
 
 void ThreePhaseGa::generation_(GaState& state) {
@@ -251,10 +243,7 @@ void ThreePhaseGa::generation_(GaState& state) {
   const double before_max = list.max_fitness();
   if (config_.remeasure_best_list) {
     std::vector<Individual> members = list.items();
-    std::vector<Individual*> ptrs;
-    ptrs.reserve(members.size());
-    for (Individual& m : members) ptrs.push_back(&m);
-    evaluate_(ptrs, config_.episodes_best, "nb-again", state, row);
+    evaluate_(members, config_.episodes_best, "nb-again", state, row);
     for (const Individual& m : members) list.offer(m);  // the same id: pooled with its earlier episodes
   }
   // The k best of the generation that beat the list's minimum are re-measured with N_B episodes.
@@ -264,10 +253,7 @@ void ThreePhaseGa::generation_(GaState& state) {
     if (!list.beats_minimum(state.population[i].fitness)) break;  // ranked: the rest cannot beat it either
     candidates.push_back(state.population[i]);
   }
-  std::vector<Individual*> ptrs;
-  ptrs.reserve(candidates.size());
-  for (Individual& c : candidates) ptrs.push_back(&c);
-  evaluate_(ptrs, config_.episodes_best, "nb", state, row);
+  evaluate_(candidates, config_.episodes_best, "nb", state, row);
   int entered = 0;
   for (const Individual& c : candidates) entered += list.offer(c) ? 1 : 0;
   state.best_list = list.items();
@@ -294,9 +280,7 @@ void ThreePhaseGa::post_evolution_(GaState& state) {
   GenerationRow scratch;  // post-evolution is counted in the totals, not in generations.csv
   scratch.generation = state.generation + 1;
   state.final_scores = state.best_list;
-  std::vector<Individual*> ptrs;
-  for (Individual& ind : state.final_scores) ptrs.push_back(&ind);
-  evaluate_(ptrs, config_.episodes_final, "na", state, scratch);
+  evaluate_(state.final_scores, config_.episodes_final, "na", state, scratch);
   BestList ranked(state.final_scores.size());
   ranked.assign(state.final_scores);
   state.final_scores = ranked.items();

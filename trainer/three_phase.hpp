@@ -55,8 +55,8 @@ class ThreePhaseGa {
              spdlog::level::level_enum level);
   void generation_(GaState& state);
   void post_evolution_(GaState& state);
-  /// Evaluates `inds` with `episodes` each, sets their fitness, counts into state and row.
-  void evaluate_(std::vector<Individual*> inds, int episodes, const char* tag, GaState& state, GenerationRow& row);
+  /// Evaluates every one of `inds` with `episodes`, sets their fitness, counts into state and row.
+  void evaluate_(Population& inds, int episodes, const char* tag, GaState& state, GenerationRow& row);
 
   GaConfig config_;
   Evaluator& evaluator_;
