@@ -68,6 +68,9 @@ void GaConfig::validate() const {
   for (const int h : layout.hidden_sizes) require(h >= 1 && h <= 4096, "hidden", h, "1..4096 per layer");
   require(!layout.tied_passes || layout.hidden_sizes.empty(), "tied-passes", "with --hidden",
           "a linear network (no --hidden)");
+  require(std::isfinite(layout.pass_scale) && layout.pass_scale > 0.0, "tied-pass-scale", layout.pass_scale, "> 0");
+  require(layout.tied_passes || layout.pass_scale == 1.0, "tied-pass-scale", layout.pass_scale,
+          "1 unless --tied-passes (it scales the tied pass weights)");
 }
 
 nlohmann::json to_json(const GaConfig& c) {
@@ -111,6 +114,7 @@ nlohmann::json to_json(const GaConfig& c) {
   }
   if (c.race_episodes > 0) j["race-episodes"] = c.race_episodes;
   if (c.restart_every > 0) j["restart-every"] = c.restart_every;
+  if (c.layout.pass_scale != 1.0) j["tied-pass-scale"] = c.layout.pass_scale;
   return j;
 }
 
@@ -192,6 +196,8 @@ GaConfig ga_config_from_json(const nlohmann::json& j, GaConfig c) {
         c.layout.shared = value.get<bool>();
       else if (key == "tied-passes")
         c.layout.tied_passes = value.get<bool>();
+      else if (key == "tied-pass-scale")
+        c.layout.pass_scale = value.get<double>();
       else
         throw std::invalid_argument("unknown GA parameter \"" + key + "\"");
     }

@@ -39,6 +39,10 @@ struct GenomeLayout {
   /// (teammate_inputs), so every teammate is weighed alike. 3v2: 5 + 4 genes (+ the hold bias with --biases) a
   /// network instead of 39 (+ 3).
   bool tied_passes = false;
+  /// With tied passes (an extension): the file's pass weights are this times their genes (1: the genes). A small
+  /// scale makes the pass scores tie-breakers next to the hold score, so whether to hold is the sign of the hold score
+  /// alone and whom to pass to the pass weights alone: the two no longer trade off through one set of magnitudes.
+  double pass_scale = 1.0;
   bool operator==(const GenomeLayout&) const = default;
 
   /// Network inputs: 4n + 2t - 3.

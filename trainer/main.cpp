@@ -190,6 +190,10 @@ int run_trainer(int argc, char** argv, trainer::mpi::MpiSession* mpi) {
                "the ball holder's (distance from the centre, the takers' distances), every pass with one set of 4 "
                "weights from its teammate's (distance from the holder and the centre, nearest taker, open angle): "
                "9 genes a network for 3v2, 10 with --biases (policies/FORMAT.md)");
+  app.add_option("--tied-pass-scale", ga.layout.pass_scale,
+                 "an extension, with --tied-passes: the policy's pass weights are this times their genes; a small "
+                 "scale (0.01) leaves whether to hold to the hold score's sign and whom to pass to the pass weights")
+      ->capture_default_str();
   app.add_option(
          "--evaluator", ev.kind,
          "inprocess (matches in this process, deterministic), mpi (in-process matches on every rank of an MPI job: "

@@ -19,7 +19,8 @@ keepaway::InputScaling trainer_input_scaling(const GenomeLayout& layout) {
 namespace {
 
 /// The one layer of a tied-pass network from the genes at `g`: the hold weights on the holder's inputs, the pass
-/// weights on each teammate's inputs, zero elsewhere; the hold bias (the pass biases 0).
+/// weights (times the layout's pass scale) on each teammate's inputs, zero elsewhere; the hold bias (the pass
+/// biases 0).
 keepaway::DenseLayer tied_layer(const GenomeLayout& layout, const std::vector<double>& genes, std::size_t g) {
   const auto in = static_cast<std::size_t>(layout.inputs());
   keepaway::DenseLayer layer;
@@ -31,7 +32,8 @@ keepaway::DenseLayer tied_layer(const GenomeLayout& layout, const std::vector<do
   for (int i = 2; i <= layout.keepers; ++i) {
     const std::vector<int> own = layout.teammate_inputs(i);
     for (std::size_t f = 0; f < own.size(); ++f) {
-      layer.weights[static_cast<std::size_t>(i - 1) * in + static_cast<std::size_t>(own[f])] = genes[g + f];
+      layer.weights[static_cast<std::size_t>(i - 1) * in + static_cast<std::size_t>(own[f])] =
+          layout.pass_scale * genes[g + f];
     }
   }
   if (layout.biases) layer.biases[0] = genes[g + 4];
@@ -44,7 +46,7 @@ std::vector<double> tied_genes(const GenomeLayout& layout, const keepaway::Dense
   std::vector<double> genes;
   for (const int input : layout.holder_inputs()) genes.push_back(layer.weights[static_cast<std::size_t>(input)]);
   for (const int input : layout.teammate_inputs(2))
-    genes.push_back(layer.weights[in + static_cast<std::size_t>(input)]);
+    genes.push_back(layer.weights[in + static_cast<std::size_t>(input)] / layout.pass_scale);
   if (layout.biases) genes.push_back(layer.biases[0]);
   return genes;
 }

@@ -71,6 +71,12 @@ TEST(GaConfig, InvalidValuesNameTheFlag) {
          c.layout.tied_passes = true;
        },
        "--tied-passes with --hidden"},
+      {[](GaConfig& c) { c.layout.pass_scale = 0.01; }, "--tied-pass-scale 0.01"},
+      {[](GaConfig& c) {
+         c.layout.tied_passes = true;
+         c.layout.pass_scale = 0.0;
+       },
+       "--tied-pass-scale 0"},
   };
   for (const auto& [mutate, expected] : table) {
     GaConfig c;
@@ -118,6 +124,9 @@ TEST(GaConfig, JsonRoundTripAndUnknownKeys) {
   EXPECT_EQ(ga_config_from_json(to_json(c)), c);
   EXPECT_FALSE(to_json(c).contains("restart-every"));
   c.restart_every = 50;
+  EXPECT_EQ(ga_config_from_json(to_json(c)), c);
+  EXPECT_FALSE(to_json(c).contains("tied-pass-scale"));
+  c.layout.pass_scale = 0.01;
   EXPECT_EQ(ga_config_from_json(to_json(c)), c);
   EXPECT_THROW(ga_config_from_json(nlohmann::json{{"mutation-distribution", "uniform"}}), std::invalid_argument);
   EXPECT_THROW(ga_config_from_json(nlohmann::json{{"popluation", 3}}), std::invalid_argument);

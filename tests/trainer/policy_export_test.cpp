@@ -141,6 +141,21 @@ TEST(PolicyExport, TiedPassesWeighEachTeammatesOwnInputsAlike) {
     EXPECT_NE(std::string(e.what()).find("keeper 3"), std::string::npos) << e.what();
     EXPECT_NE(std::string(e.what()).find("tied-pass"), std::string::npos) << e.what();
   }
+  // A pass scale multiplies the pass weights only, and reading the file back divides it out.
+  GenomeLayout scaled = layout;
+  scaled.pass_scale = 0.01;
+  const keepaway::PolicyFile ps = genome_to_policy(scaled, g);
+  const auto& s2 = ps.block_for(2)->layers.at(0);
+  for (int in = 0; in < 13; ++in) {
+    EXPECT_DOUBLE_EQ(s2.weights.at(in), k2.weights.at(in)) << "hold, input " << in;
+    EXPECT_DOUBLE_EQ(s2.weights.at(13 + in), 0.01 * k2.weights.at(13 + in)) << "pass to K2, input " << in;
+    EXPECT_DOUBLE_EQ(s2.weights.at(26 + in), 0.01 * k2.weights.at(26 + in)) << "pass to K3, input " << in;
+  }
+  EXPECT_EQ(s2.biases, k2.biases);
+  const Genome back = policy_to_genome(scaled, ps);
+  ASSERT_EQ(back.genes.size(), g.genes.size());
+  for (std::size_t i = 0; i < g.genes.size(); ++i) EXPECT_NEAR(back.genes[i], g.genes[i], 1e-15) << "gene " << i;
+
   // 4v3: 19 inputs; K4's inputs are the third of each teammate group, the holder has 1 + 2 x 3.
   GenomeLayout four{4, 3, {}, false, true, true};
   EXPECT_EQ(four.teammate_inputs(4), (std::vector<int>{3, 9, 15, 18}));
