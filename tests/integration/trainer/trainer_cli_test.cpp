@@ -220,7 +220,7 @@ TEST_F(TrainerCli, ATiedPassRunWithAFallingFloorResumesAndStartsAnother) {
   args.insert(args.end(), common.begin(), common.end());
   EXPECT_EQ(run(args), 0) << output();
   args = {"--out", (root_ / "untied").string(), "--init-policy",
-          KA_TRAINER_TEST_DIR "/../../policies/evolved_3v2.json"};
+          KA_TRAINER_TEST_DIR "/../../policies/runs/cem_3v2/seed1/best_policy.json"};
   args.insert(args.end(), common.begin(), common.end());
   EXPECT_EQ(run(args), 2);
   EXPECT_NE(output().find("not a tied-pass one"), std::string::npos) << output();
