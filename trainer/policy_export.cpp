@@ -1,6 +1,8 @@
 // Genome <-> policy file mapping in the documented gene order (keeper, layer, row-major weights, biases).
 #include "trainer/policy_export.hpp"
 
+#include <algorithm>
+#include <cmath>
 #include <stdexcept>
 #include <string>
 
@@ -114,7 +116,13 @@ Genome policy_to_genome(const GenomeLayout& layout, const keepaway::PolicyFile& 
     if (layout.tied_passes) {
       genes = tied_genes(layout, block->layers.front());
       const keepaway::DenseLayer again = tied_layer(layout, genes, 0);
-      if (again.weights != block->layers.front().weights || again.biases != block->layers.front().biases) {
+      // Within rounding: a pass scale divided out and multiplied back in need not give the file's bits.
+      const auto close = [](const std::vector<double>& a, const std::vector<double>& b) {
+        return a.size() == b.size() && std::equal(a.begin(), a.end(), b.begin(), [](double x, double y) {
+                 return std::abs(x - y) <= 1e-12 * std::max(1.0, std::abs(y));
+               });
+      };
+      if (!close(again.weights, block->layers.front().weights) || again.biases != block->layers.front().biases) {
         throw std::invalid_argument("keeper " + std::to_string(k) +
                                     "'s network is not a tied-pass one (the hold row on the holder's inputs, pass "
                                     "rows weighing each teammate's own inputs alike, zero elsewhere, only the hold "
