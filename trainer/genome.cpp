@@ -6,7 +6,7 @@ namespace trainer {
 std::vector<int> GenomeLayout::layer_sizes() const {
   std::vector<int> sizes;
   sizes.push_back(inputs());
-  sizes.insert(sizes.end(), hidden_sizes.begin(), hidden_sizes.end());
+  for (const int h : hidden_sizes) sizes.push_back(tied_passes ? h * keepers : h);
   sizes.push_back(outputs());
   return sizes;
 }
@@ -26,8 +26,19 @@ std::vector<int> GenomeLayout::holder_inputs() const {
   return own;
 }
 
+std::size_t GenomeLayout::tied_network_genes(bool hold) const {
+  std::size_t in = hold ? holder_inputs().size() : 4;
+  std::size_t count = 0;
+  for (const int h : hidden_sizes) {
+    const auto out = static_cast<std::size_t>(h);
+    count += in * out + (biases ? out : 0);
+    in = out;
+  }
+  return count + in + (biases && hold ? 1 : 0);
+}
+
 std::size_t GenomeLayout::genes_per_keeper() const {
-  if (tied_passes) return holder_inputs().size() + 4 + (biases ? 1 : 0);
+  if (tied_passes) return tied_network_genes(true) + tied_network_genes(false);
   const std::vector<int> sizes = layer_sizes();
   std::size_t count = 0;
   for (std::size_t l = 0; l + 1 < sizes.size(); ++l) {

@@ -186,13 +186,15 @@ int run_trainer(int argc, char** argv, trainer::mpi::MpiSession* mpi) {
                "an extension: one network that every keeper uses (39 genes for "
                "3v2, 42 with --biases; default: one per keeper, as the thesis)");
   app.add_flag("--tied-passes", ga.layout.tied_passes,
-               "an extension for linear networks: each action scored from its own subject's inputs, holding from "
-               "the ball holder's (distance from the centre, the takers' distances), every pass with one set of 4 "
-               "weights from its teammate's (distance from the holder and the centre, nearest taker, open angle): "
-               "9 genes a network for 3v2, 10 with --biases (policies/FORMAT.md)");
+               "an extension: each action scored by its own small network (linear, or with --hidden's widths) from "
+               "its own subject's inputs, holding from the ball holder's (distance from the centre, the takers' "
+               "distances), every pass with one shared network from its teammate's (distance from the holder and "
+               "the centre, nearest taker, open angle): 9 genes a network for 3v2, 10 with --biases, 27 with "
+               "--hidden 2 --biases (policies/FORMAT.md)");
   app.add_option("--tied-pass-scale", ga.layout.pass_scale,
-                 "an extension, with --tied-passes: the policy's pass weights are this times their genes; a small "
-                 "scale (0.01) leaves whether to hold to the hold score's sign and whom to pass to the pass weights")
+                 "an extension, with --tied-passes: the pass network's output weights are this times their genes; a "
+                 "small scale (0.01) leaves whether to hold to the hold score's sign and whom to pass to the pass "
+                 "network")
       ->capture_default_str();
   app.add_option(
          "--evaluator", ev.kind,

@@ -3,6 +3,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <numeric>
 #include <stdexcept>
 #include <string>
 
@@ -20,37 +21,81 @@ keepaway::InputScaling trainer_input_scaling(const GenomeLayout& layout) {
 
 namespace {
 
-/// The one layer of a tied-pass network from the genes at `g`: the hold weights on the holder's inputs, the pass
-/// weights (times the layout's pass scale) on each teammate's inputs, zero elsewhere; the hold bias (the pass
-/// biases 0).
-keepaway::DenseLayer tied_layer(const GenomeLayout& layout, const std::vector<double>& genes, std::size_t g) {
-  const auto in = static_cast<std::size_t>(layout.inputs());
-  keepaway::DenseLayer layer;
-  layer.inputs = layout.inputs();
-  layer.outputs = layout.outputs();
-  layer.weights.assign(in * static_cast<std::size_t>(layer.outputs), 0.0);
-  layer.biases.assign(static_cast<std::size_t>(layer.outputs), 0.0);
-  for (const int input : layout.holder_inputs()) layer.weights[static_cast<std::size_t>(input)] = genes[g++];
-  for (int i = 2; i <= layout.keepers; ++i) {
-    const std::vector<int> own = layout.teammate_inputs(i);
-    for (std::size_t f = 0; f < own.size(); ++f) {
-      layer.weights[static_cast<std::size_t>(i - 1) * in + static_cast<std::size_t>(own[f])] =
-          layout.pass_scale * genes[g + f];
+/// Visits, in gene order, the slots of the file's layers that one tied network fills (`network` 0: the hold network,
+/// i - 1: the pass to K_i), each with the factor its gene is multiplied by: per layer the weights row-major (rows =
+/// that network's units, columns = its subject's inputs or its units of the layer below), with biases the hidden
+/// biases, the hold network's output bias only when `hold_bias`.
+template <typename Visit>
+void visit_tied_slots(const GenomeLayout& layout, int network, std::vector<keepaway::DenseLayer>& layers,
+                      bool hold_bias, Visit&& visit) {
+  const bool hold = network == 0;
+  std::vector<int> below = hold ? layout.holder_inputs() : layout.teammate_inputs(network + 1);
+  for (std::size_t l = 0; l < layers.size(); ++l) {
+    keepaway::DenseLayer& layer = layers[l];
+    const bool last = l + 1 == layers.size();
+    const int width = last ? 1 : layout.hidden_sizes[l];
+    const double factor = last && !hold ? layout.pass_scale : 1.0;
+    std::vector<int> units(static_cast<std::size_t>(width));
+    std::iota(units.begin(), units.end(), network * width);
+    for (const int u : units) {
+      for (const int b : below) {
+        visit(layer.weights[static_cast<std::size_t>(u) * static_cast<std::size_t>(layer.inputs) +
+                            static_cast<std::size_t>(b)],
+              factor);
+      }
     }
+    if (layout.biases && !last) {
+      for (const int u : units) visit(layer.biases[static_cast<std::size_t>(u)], 1.0);
+    }
+    if (hold_bias && last && hold) visit(layer.biases[0], 1.0);
+    below = units;
   }
-  if (layout.biases) layer.biases[0] = genes[g + 4];
-  return layer;
 }
 
-/// One keeper's genes read back from a tied-pass layer (the inverse of tied_layer).
-std::vector<double> tied_genes(const GenomeLayout& layout, const keepaway::DenseLayer& layer) {
-  const auto in = static_cast<std::size_t>(layout.inputs());
+/// Zero layers of the file's shape.
+std::vector<keepaway::DenseLayer> zero_layers(const GenomeLayout& layout) {
+  const std::vector<int> sizes = layout.layer_sizes();
+  std::vector<keepaway::DenseLayer> layers;
+  for (std::size_t l = 0; l + 1 < sizes.size(); ++l) {
+    keepaway::DenseLayer layer;
+    layer.inputs = sizes[l];
+    layer.outputs = sizes[l + 1];
+    layer.weights.assign(static_cast<std::size_t>(layer.inputs) * static_cast<std::size_t>(layer.outputs), 0.0);
+    layer.biases.assign(static_cast<std::size_t>(layer.outputs), 0.0);
+    layers.push_back(std::move(layer));
+  }
+  return layers;
+}
+
+/// One keeper's layers of a tied network from the genes at `g` (the gene order in genome.hpp), zero elsewhere.
+std::vector<keepaway::DenseLayer> tied_layers(const GenomeLayout& layout, const std::vector<double>& genes,
+                                              std::size_t g) {
+  std::vector<keepaway::DenseLayer> layers = zero_layers(layout);
+  const std::size_t pass_start = g + layout.tied_network_genes(true) - (layout.biases ? 1 : 0);
+  visit_tied_slots(layout, 0, layers, false, [&](double& slot, double factor) { slot = factor * genes[g++]; });
+  for (int network = 1; network < layout.keepers; ++network) {
+    std::size_t p = pass_start;
+    visit_tied_slots(layout, network, layers, false, [&](double& slot, double factor) { slot = factor * genes[p++]; });
+  }
+  if (layout.biases) layers.back().biases[0] = genes[pass_start + layout.tied_network_genes(false)];
+  return layers;
+}
+
+/// One keeper's genes read back from tied layers (the inverse of tied_layers: the pass network from K2's units).
+std::vector<double> tied_genes(const GenomeLayout& layout, std::vector<keepaway::DenseLayer> layers) {
   std::vector<double> genes;
-  for (const int input : layout.holder_inputs()) genes.push_back(layer.weights[static_cast<std::size_t>(input)]);
-  for (const int input : layout.teammate_inputs(2))
-    genes.push_back(layer.weights[in + static_cast<std::size_t>(input)] / layout.pass_scale);
-  if (layout.biases) genes.push_back(layer.biases[0]);
+  const auto read = [&](const double& slot, double factor) { genes.push_back(slot / factor); };
+  visit_tied_slots(layout, 0, layers, false, read);
+  visit_tied_slots(layout, 1, layers, false, read);
+  if (layout.biases) genes.push_back(layers.back().biases[0]);
   return genes;
+}
+
+/// Same numbers within rounding (a pass scale divided out and multiplied back in need not give the file's bits).
+bool same_within_rounding(const std::vector<double>& a, const std::vector<double>& b) {
+  return a.size() == b.size() && std::equal(a.begin(), a.end(), b.begin(), [](double x, double y) {
+           return std::abs(x - y) <= 1e-12 * std::max(1.0, std::abs(y));
+         });
 }
 
 }  // namespace
@@ -75,7 +120,7 @@ keepaway::PolicyFile genome_to_policy(const GenomeLayout& layout, const Genome& 
     keepaway::KeeperBlock block;
     block.uniform = k;
     if (layout.tied_passes) {
-      block.layers.push_back(tied_layer(layout, genome.genes, g));
+      block.layers = tied_layers(layout, genome.genes, g);
       g += layout.genes_per_keeper();
       policy.blocks.push_back(std::move(block));
       continue;
@@ -114,19 +159,16 @@ Genome policy_to_genome(const GenomeLayout& layout, const keepaway::PolicyFile& 
     if (block == nullptr) throw std::invalid_argument("policy has no block for keeper " + std::to_string(k));
     std::vector<double> genes;
     if (layout.tied_passes) {
-      genes = tied_genes(layout, block->layers.front());
-      const keepaway::DenseLayer again = tied_layer(layout, genes, 0);
-      // Within rounding: a pass scale divided out and multiplied back in need not give the file's bits.
-      const auto close = [](const std::vector<double>& a, const std::vector<double>& b) {
-        return a.size() == b.size() && std::equal(a.begin(), a.end(), b.begin(), [](double x, double y) {
-                 return std::abs(x - y) <= 1e-12 * std::max(1.0, std::abs(y));
-               });
-      };
-      if (!close(again.weights, block->layers.front().weights) || again.biases != block->layers.front().biases) {
-        throw std::invalid_argument("keeper " + std::to_string(k) +
-                                    "'s network is not a tied-pass one (the hold row on the holder's inputs, pass "
-                                    "rows weighing each teammate's own inputs alike, zero elsewhere, only the hold "
-                                    "bias)");
+      genes = tied_genes(layout, block->layers);
+      const std::vector<keepaway::DenseLayer> again = tied_layers(layout, genes, 0);
+      for (std::size_t l = 0; l < again.size(); ++l) {
+        if (!same_within_rounding(again[l].weights, block->layers[l].weights) ||
+            !same_within_rounding(again[l].biases, block->layers[l].biases)) {
+          throw std::invalid_argument("keeper " + std::to_string(k) +
+                                      "'s network is not a tied-pass one (the hold network on the holder's inputs, "
+                                      "pass networks weighing each teammate's own inputs alike, zero elsewhere, no "
+                                      "pass output bias)");
+        }
       }
     } else {
       for (const keepaway::DenseLayer& layer : block->layers) {

@@ -66,11 +66,6 @@ TEST(GaConfig, InvalidValuesNameTheFlag) {
       {[](GaConfig& c) { c.layout.keepers = 1; }, "--keepers 1"},
       {[](GaConfig& c) { c.layout.takers = 0; }, "--takers 0"},
       {[](GaConfig& c) { c.layout.hidden_sizes = {0}; }, "--hidden 0"},
-      {[](GaConfig& c) {
-         c.layout.hidden_sizes = {4};
-         c.layout.tied_passes = true;
-       },
-       "--tied-passes with --hidden"},
       {[](GaConfig& c) { c.layout.pass_scale = 0.01; }, "--tied-pass-scale 0.01"},
       {[](GaConfig& c) {
          c.layout.tied_passes = true;

@@ -226,6 +226,36 @@ TEST_F(TrainerCli, ATiedPassRunWithAFallingFloorResumesAndStartsAnother) {
   EXPECT_NE(output().find("not a tied-pass one"), std::string::npos) << output();
 }
 
+TEST_F(TrainerCli, ATiedRunWithAHiddenLayerStartsFromAHandWrittenRule) {
+  // policies/runs/rule_ceiling/'s keeper is a tied network with 2 hidden units an action; a run starts from it.
+  const fs::path out = root_ / "tied_hidden";
+  const std::string rule = KA_TRAINER_TEST_DIR "/../../policies/runs/rule_ceiling/rule_4.3_20_g10.json";
+  const std::vector<std::string> layout{
+      "--biases", "--shared-network", "--tied-passes", "--hidden", "2", "--plot-script", ""};
+  std::vector<std::string> args = join(join({"--out", out.string(), "--seed", "7", "--cem-elite", "2", "--gene-min",
+                                             "-10", "--gene-max", "10", "--init-policy", rule},
+                                            layout),
+                                       short_run());
+  ASSERT_EQ(run(args), 0) << output();
+  const keepaway::PolicyFile policy = keepaway::load_policy_file(out / "best_policy.json");
+  EXPECT_EQ(policy.layer_sizes, (std::vector<int>{13, 6, 3}));
+  const auto& hidden = policy.block_for(3)->layers.at(0).weights;  // rows of 13: 2 hold units, 2 for K2, 2 for K3
+  for (const auto& [k2, k3] : {std::pair{1, 2}, std::pair{5, 6}, std::pair{9, 10}, std::pair{11, 12}}) {
+    for (int unit = 0; unit < 2; ++unit) {
+      EXPECT_EQ(hidden.at(static_cast<std::size_t>((2 + unit) * 13 + k2)),
+                hidden.at(static_cast<std::size_t>((4 + unit) * 13 + k3)))
+          << "K2's and K3's units weigh their own inputs alike";
+      EXPECT_EQ(hidden.at(static_cast<std::size_t>(unit * 13 + k2)), 0.0) << "the hold units ignore the teammates";
+    }
+  }
+  // Its genes must lie within the bounds: with the default [-1, 1] the result (genes up to 10) is refused.
+  args = join(
+      join({"--out", (root_ / "out_of_bounds").string(), "--init-policy", (out / "best_policy.json").string()}, layout),
+      short_run());
+  EXPECT_EQ(run(args), 2);
+  EXPECT_NE(output().find("--init-policy"), std::string::npos) << output();
+}
+
 TEST_F(TrainerCli, EndToEndWithAFakeServer) {
   const fs::path out = root_ / "run";
   ASSERT_EQ(run(fake_server_run(out, "ok")), 0) << output();
