@@ -66,6 +66,10 @@ void GaConfig::validate() const {
   require(layout.keepers >= 2 && layout.keepers <= 11, "keepers", layout.keepers, "2..11");
   require(layout.takers >= 1 && layout.takers <= 11, "takers", layout.takers, "1..11");
   for (const int h : layout.hidden_sizes) require(h >= 1 && h <= 4096, "hidden", h, "1..4096 per layer");
+  // With tied passes the file's hidden layers hold one network an action side by side.
+  for (const int h : layout.hidden_sizes) {
+    require(!layout.tied_passes || h * layout.keepers <= 4096, "hidden", h, "1..4096 / keepers with --tied-passes");
+  }
   require(std::isfinite(layout.pass_scale) && layout.pass_scale > 0.0, "tied-pass-scale", layout.pass_scale, "> 0");
   require(layout.tied_passes || layout.pass_scale == 1.0, "tied-pass-scale", layout.pass_scale,
           "1 unless --tied-passes (it scales the tied pass scores)");

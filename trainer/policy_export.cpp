@@ -21,17 +21,16 @@ keepaway::InputScaling trainer_input_scaling(const GenomeLayout& layout) {
 
 namespace {
 
-/// Visits, in gene order, the slots of the file's layers that one tied network fills (`network` 0: the hold network,
-/// i - 1: the pass to K_i), each with the factor its gene is multiplied by: per layer the weights row-major (rows =
-/// that network's units, columns = its subject's inputs or its units of the layer below), with biases the hidden
-/// biases, the hold network's output bias only when `hold_bias`.
-template <typename Visit>
-void visit_tied_slots(const GenomeLayout& layout, int network, std::vector<keepaway::DenseLayer>& layers,
-                      bool hold_bias, Visit&& visit) {
+/// Visits, in gene order, the slots of one keeper's layers that one tied network fills (`network` 0: the hold
+/// network, i - 1: the pass to K_i), each with the factor its gene is multiplied by: per layer the weights row-major
+/// (rows = that network's units, columns = its subject's inputs or its units of the layer below), then with biases the
+/// hidden biases. The hold output bias, the chromosome's last gene, is not visited. `Layers` may be const.
+template <typename Layers, typename Visit>
+void visit_tied_slots(const GenomeLayout& layout, int network, Layers& layers, Visit&& visit) {
   const bool hold = network == 0;
   std::vector<int> below = hold ? layout.holder_inputs() : layout.teammate_inputs(network + 1);
   for (std::size_t l = 0; l < layers.size(); ++l) {
-    keepaway::DenseLayer& layer = layers[l];
+    auto& layer = layers[l];
     const bool last = l + 1 == layers.size();
     const int width = last ? 1 : layout.hidden_sizes[l];
     const double factor = last && !hold ? layout.pass_scale : 1.0;
@@ -47,46 +46,28 @@ void visit_tied_slots(const GenomeLayout& layout, int network, std::vector<keepa
     if (layout.biases && !last) {
       for (const int u : units) visit(layer.biases[static_cast<std::size_t>(u)], 1.0);
     }
-    if (hold_bias && last && hold) visit(layer.biases[0], 1.0);
     below = units;
   }
 }
 
-/// Zero layers of the file's shape.
-std::vector<keepaway::DenseLayer> zero_layers(const GenomeLayout& layout) {
-  const std::vector<int> sizes = layout.layer_sizes();
-  std::vector<keepaway::DenseLayer> layers;
-  for (std::size_t l = 0; l + 1 < sizes.size(); ++l) {
-    keepaway::DenseLayer layer;
-    layer.inputs = sizes[l];
-    layer.outputs = sizes[l + 1];
-    layer.weights.assign(static_cast<std::size_t>(layer.inputs) * static_cast<std::size_t>(layer.outputs), 0.0);
-    layer.biases.assign(static_cast<std::size_t>(layer.outputs), 0.0);
-    layers.push_back(std::move(layer));
-  }
-  return layers;
-}
-
-/// One keeper's layers of a tied network from the genes at `g` (the gene order in genome.hpp), zero elsewhere.
-std::vector<keepaway::DenseLayer> tied_layers(const GenomeLayout& layout, const std::vector<double>& genes,
-                                              std::size_t g) {
-  std::vector<keepaway::DenseLayer> layers = zero_layers(layout);
+/// Fills one keeper's zero layers with the tied network whose genes start at `g` (the gene order in genome.hpp).
+void fill_tied_layers(const GenomeLayout& layout, const std::vector<double>& genes, std::size_t g,
+                      std::vector<keepaway::DenseLayer>& layers) {
   const std::size_t pass_start = g + layout.tied_network_genes(true) - (layout.biases ? 1 : 0);
-  visit_tied_slots(layout, 0, layers, false, [&](double& slot, double factor) { slot = factor * genes[g++]; });
+  visit_tied_slots(layout, 0, layers, [&](double& slot, double factor) { slot = factor * genes[g++]; });
   for (int network = 1; network < layout.keepers; ++network) {
     std::size_t p = pass_start;
-    visit_tied_slots(layout, network, layers, false, [&](double& slot, double factor) { slot = factor * genes[p++]; });
+    visit_tied_slots(layout, network, layers, [&](double& slot, double factor) { slot = factor * genes[p++]; });
   }
   if (layout.biases) layers.back().biases[0] = genes[pass_start + layout.tied_network_genes(false)];
-  return layers;
 }
 
-/// One keeper's genes read back from tied layers (the inverse of tied_layers: the pass network from K2's units).
-std::vector<double> tied_genes(const GenomeLayout& layout, std::vector<keepaway::DenseLayer> layers) {
+/// One keeper's genes read back from tied layers (the inverse of fill_tied_layers: the pass network from K2's units).
+std::vector<double> tied_genes(const GenomeLayout& layout, const std::vector<keepaway::DenseLayer>& layers) {
   std::vector<double> genes;
   const auto read = [&](const double& slot, double factor) { genes.push_back(slot / factor); };
-  visit_tied_slots(layout, 0, layers, false, read);
-  visit_tied_slots(layout, 1, layers, false, read);
+  visit_tied_slots(layout, 0, layers, read);
+  visit_tied_slots(layout, 1, layers, read);
   if (layout.biases) genes.push_back(layers.back().biases[0]);
   return genes;
 }
@@ -106,44 +87,30 @@ keepaway::PolicyFile genome_to_policy(const GenomeLayout& layout, const Genome& 
     throw std::invalid_argument("genome has " + std::to_string(genome.genes.size()) + " genes, the layout needs " +
                                 std::to_string(layout.gene_count()));
   }
-  keepaway::PolicyFile policy;
-  policy.keepers = layout.keepers;
-  policy.takers = layout.takers;
-  policy.layer_sizes = layout.layer_sizes();
+  const std::vector<int> sizes = layout.layer_sizes();
+  keepaway::PolicyFile policy =
+      keepaway::make_zero_policy(layout.keepers, layout.takers, std::vector<int>(sizes.begin() + 1, sizes.end() - 1));
   policy.activation = keepaway::Activation::kTanh;
   policy.output_activation = keepaway::Activation::kLinear;
   policy.input_scaling = trainer_input_scaling(layout);
   policy.provenance = std::move(provenance);
+  const std::vector<double>& genes = genome.genes;
   std::size_t g = 0;
-  for (int k = 1; k <= layout.keepers; ++k) {
-    if (layout.shared) g = 0;  // every keeper reads the same genes
-    keepaway::KeeperBlock block;
-    block.uniform = k;
+  for (keepaway::KeeperBlock& block : policy.blocks) {  // uniform 1..n
+    if (layout.shared) g = 0;                           // every keeper reads the same genes
     if (layout.tied_passes) {
-      block.layers = tied_layers(layout, genome.genes, g);
+      fill_tied_layers(layout, genes, g, block.layers);
       g += layout.genes_per_keeper();
-      policy.blocks.push_back(std::move(block));
       continue;
     }
-    for (std::size_t l = 0; l + 1 < policy.layer_sizes.size(); ++l) {
-      keepaway::DenseLayer layer;
-      layer.inputs = policy.layer_sizes[l];
-      layer.outputs = policy.layer_sizes[l + 1];
-      const auto w = static_cast<std::size_t>(layer.inputs) * static_cast<std::size_t>(layer.outputs);
-      layer.weights.assign(genome.genes.begin() + static_cast<std::ptrdiff_t>(g),
-                           genome.genes.begin() + static_cast<std::ptrdiff_t>(g + w));
-      g += w;
+    for (keepaway::DenseLayer& layer : block.layers) {
+      std::copy_n(genes.begin() + static_cast<std::ptrdiff_t>(g), layer.weights.size(), layer.weights.begin());
+      g += layer.weights.size();
       if (layout.biases) {
-        const auto b = static_cast<std::size_t>(layer.outputs);
-        layer.biases.assign(genome.genes.begin() + static_cast<std::ptrdiff_t>(g),
-                            genome.genes.begin() + static_cast<std::ptrdiff_t>(g + b));
-        g += b;
-      } else {
-        layer.biases.assign(static_cast<std::size_t>(layer.outputs), 0.0);
+        std::copy_n(genes.begin() + static_cast<std::ptrdiff_t>(g), layer.biases.size(), layer.biases.begin());
+        g += layer.biases.size();
       }
-      block.layers.push_back(std::move(layer));
     }
-    policy.blocks.push_back(std::move(block));
   }
   return policy;
 }
@@ -160,16 +127,6 @@ Genome policy_to_genome(const GenomeLayout& layout, const keepaway::PolicyFile& 
     std::vector<double> genes;
     if (layout.tied_passes) {
       genes = tied_genes(layout, block->layers);
-      const std::vector<keepaway::DenseLayer> again = tied_layers(layout, genes, 0);
-      for (std::size_t l = 0; l < again.size(); ++l) {
-        if (!same_within_rounding(again[l].weights, block->layers[l].weights) ||
-            !same_within_rounding(again[l].biases, block->layers[l].biases)) {
-          throw std::invalid_argument("keeper " + std::to_string(k) +
-                                      "'s network is not a tied-pass one (the hold network on the holder's inputs, "
-                                      "pass networks weighing each teammate's own inputs alike, zero elsewhere, no "
-                                      "pass output bias)");
-        }
-      }
     } else {
       for (const keepaway::DenseLayer& layer : block->layers) {
         genes.insert(genes.end(), layer.weights.begin(), layer.weights.end());
@@ -187,6 +144,21 @@ Genome policy_to_genome(const GenomeLayout& layout, const keepaway::PolicyFile& 
     }
   }
   if (genome.genes.size() != layout.gene_count()) throw std::invalid_argument("policy has the wrong gene count");
+  if (layout.tied_passes) {  // the genes read every slot a tied network fills: the file must hold nothing else
+    const keepaway::PolicyFile again = genome_to_policy(layout, genome);
+    for (const keepaway::KeeperBlock& block : again.blocks) {
+      const std::vector<keepaway::DenseLayer>& file = policy.block_for(block.uniform)->layers;
+      for (std::size_t l = 0; l < file.size(); ++l) {
+        if (!same_within_rounding(block.layers[l].weights, file[l].weights) ||
+            !same_within_rounding(block.layers[l].biases, file[l].biases)) {
+          throw std::invalid_argument("keeper " + std::to_string(block.uniform) +
+                                      "'s network is not a tied-pass one (the hold network on the holder's inputs, "
+                                      "pass networks weighing each teammate's own inputs alike, zero elsewhere, no "
+                                      "pass output bias)");
+        }
+      }
+    }
+  }
   return genome;
 }
 

@@ -66,6 +66,11 @@ TEST(GaConfig, InvalidValuesNameTheFlag) {
       {[](GaConfig& c) { c.layout.keepers = 1; }, "--keepers 1"},
       {[](GaConfig& c) { c.layout.takers = 0; }, "--takers 0"},
       {[](GaConfig& c) { c.layout.hidden_sizes = {0}; }, "--hidden 0"},
+      {[](GaConfig& c) {
+         c.layout.hidden_sizes = {2000};  // 3 x 2000 units in the file's hidden layer
+         c.layout.tied_passes = true;
+       },
+       "--hidden 2000"},
       {[](GaConfig& c) { c.layout.pass_scale = 0.01; }, "--tied-pass-scale 0.01"},
       {[](GaConfig& c) {
          c.layout.tied_passes = true;
